@@ -1,0 +1,2 @@
+//! The `standoff` command-line tool.
+fn main() {}
