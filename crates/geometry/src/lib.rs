@@ -1,1 +1,39 @@
-//! Placeholder for standoff-geometry.
+//! Planar geometry for UAV standoff tracking: circles, tangent points, angle helpers.
+//!
+//! Everything is `f64` in SI units on [`glam::DVec2`]: metres, radians, east = +x, north = +y,
+//! angles counter-clockwise from east. Every function has a defined result for degenerate
+//! input (zero radius, coincident points, points on the circle, NaN): no panics, no NaN.
+//! Equation numbers refer to the T+LVFG paper (`shared/paper/t-plus-lvfg-guidance.txt`).
+//!
+//! # Catalogue
+//!
+//! | Item | What it computes |
+//! |---|---|
+//! | [`Circle`] | centre + radius; [`Circle::contains`], [`Circle::signed_distance`] |
+//! | [`tangent_points`] | tangent points from a point to a circle, `(ccw, cw)` (eq. 5) |
+//! | [`wrap_angle`], [`wrap_angle_positive`], [`angle_diff`] | angle wrapping |
+//! | [`heading_vec`], [`angle_of`] | heading to unit vector and back |
+//!
+//! # Example
+//!
+//! ```
+//! use standoff_geometry::{angle_of, tangent_points, Circle};
+//! use glam::DVec2;
+//!
+//! // A UAV 100 m east of a target with a 40 m standoff circle.
+//! let standoff = Circle::new(DVec2::ZERO, 40.0);
+//! let uav_pos = DVec2::new(100.0, 0.0);
+//! let (ccw, _cw) = tangent_points(uav_pos, &standoff).expect("UAV is outside the circle");
+//! // Course toward the counter-clockwise tangent point.
+//! let course_rad = angle_of(ccw - uav_pos);
+//! assert!(course_rad > std::f64::consts::FRAC_PI_2);
+//! assert!((standoff.signed_distance(ccw)).abs() < 1e-9);
+//! ```
+
+pub mod angle;
+pub mod circle;
+pub mod tangent;
+
+pub use angle::{angle_diff, angle_of, heading_vec, wrap_angle, wrap_angle_positive};
+pub use circle::Circle;
+pub use tangent::tangent_points;

@@ -1,0 +1,187 @@
+//! Angle helpers: wrapping to (-pi, pi], heading unit vectors and the angle of a vector.
+//!
+//! Angles are in radians, counter-clockwise from east (+x), as everywhere in `standoff`.
+
+use glam::DVec2;
+use std::f64::consts::{PI, TAU};
+
+/// Wraps an angle in radians to the half-open interval (-pi, pi].
+///
+/// `pi` maps to `pi` and `-pi` maps to `pi`. The result is exact for inputs already in range
+/// and otherwise differs from the mathematically wrapped value only by the rounding of
+/// `a mod 2 pi`.
+///
+/// Degenerate input: a non-finite angle (NaN or infinite) has no direction and gives `0.0`.
+///
+/// ```
+/// use standoff_geometry::wrap_angle;
+/// use std::f64::consts::PI;
+/// assert!((wrap_angle(3.0 * PI / 2.0) - (-PI / 2.0)).abs() < 1e-12);
+/// assert_eq!(wrap_angle(-PI), PI);
+/// assert_eq!(wrap_angle(f64::NAN), 0.0);
+/// ```
+pub fn wrap_angle(a: f64) -> f64 {
+    if !a.is_finite() {
+        return 0.0;
+    }
+    if a > -PI && a <= PI {
+        return a;
+    }
+    // rem_euclid lies in [0, 2 pi]; it can round up to exactly 2 pi for tiny negative input.
+    let r = a.rem_euclid(TAU);
+    // For r in (pi, 2 pi] the subtraction is exact (Sterbenz), so the result is > -pi.
+    if r > PI { r - TAU } else { r }
+}
+
+/// Wraps an angle in radians to the half-open interval [0, 2 pi).
+///
+/// Degenerate input: a non-finite angle gives `0.0`.
+///
+/// ```
+/// use standoff_geometry::wrap_angle_positive;
+/// use std::f64::consts::PI;
+/// assert!((wrap_angle_positive(-PI / 2.0) - 3.0 * PI / 2.0).abs() < 1e-12);
+/// assert_eq!(wrap_angle_positive(2.0 * PI), 0.0);
+/// ```
+pub fn wrap_angle_positive(a: f64) -> f64 {
+    if !a.is_finite() {
+        return 0.0;
+    }
+    let r = a.rem_euclid(TAU);
+    // rem_euclid can round up to exactly 2 pi for tiny negative input.
+    if r >= TAU { 0.0 } else { r }
+}
+
+/// Signed smallest rotation from angle `from` to angle `to`, i.e. `wrap_angle(to - from)`,
+/// in (-pi, pi]; positive means counter-clockwise.
+///
+/// Degenerate input: if either angle is not finite the result is `0.0`.
+///
+/// ```
+/// use standoff_geometry::angle_diff;
+/// use std::f64::consts::PI;
+/// // From 170 deg to -170 deg is a 20 deg counter-clockwise turn.
+/// let d = angle_diff(170f64.to_radians(), (-170f64).to_radians());
+/// assert!((d - 20f64.to_radians()).abs() < 1e-12);
+/// ```
+pub fn angle_diff(from: f64, to: f64) -> f64 {
+    wrap_angle(to - from)
+}
+
+/// Unit vector of heading `theta` (radians CCW from east): `(cos theta, sin theta)`.
+///
+/// Degenerate input: a non-finite heading gives east, `(1, 0)`, matching `wrap_angle`'s `0.0`.
+///
+/// ```
+/// use standoff_geometry::heading_vec;
+/// use std::f64::consts::FRAC_PI_2;
+/// let north = heading_vec(FRAC_PI_2);
+/// assert!(north.x.abs() < 1e-15 && (north.y - 1.0).abs() < 1e-15);
+/// ```
+pub fn heading_vec(theta: f64) -> DVec2 {
+    if !theta.is_finite() {
+        return DVec2::X;
+    }
+    let (s, c) = theta.sin_cos();
+    DVec2::new(c, s)
+}
+
+/// Angle of vector `v` in radians CCW from east, in (-pi, pi] (the inverse of [`heading_vec`]).
+///
+/// Degenerate input: the zero vector, and any vector with a NaN component, give `0.0`;
+/// `atan2`'s `-pi` (for `y = -0.0`, `x < 0`) is returned as `pi` so the range stays (-pi, pi].
+/// Infinite components follow `atan2` (e.g. `(inf, inf)` gives pi/4).
+///
+/// ```
+/// use standoff_geometry::angle_of;
+/// use glam::DVec2;
+/// use std::f64::consts::PI;
+/// assert!((angle_of(DVec2::new(-1.0, 1.0)) - 3.0 * PI / 4.0).abs() < 1e-15);
+/// assert_eq!(angle_of(DVec2::ZERO), 0.0);
+/// assert_eq!(angle_of(DVec2::new(-1.0, -0.0)), PI);
+/// ```
+pub fn angle_of(v: DVec2) -> f64 {
+    if v == DVec2::ZERO {
+        // Also catches signed zeros, for which atan2 would give 0, pi or -pi.
+        return 0.0;
+    }
+    let a = v.y.atan2(v.x);
+    if a.is_nan() {
+        0.0
+    } else if a <= -PI {
+        PI
+    } else {
+        a
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_abs_diff_eq;
+    use std::f64::consts::FRAC_PI_2;
+
+    #[test]
+    fn wrap_angle_maps_into_half_open_range() {
+        assert_abs_diff_eq!(wrap_angle(3.0 * PI), PI, epsilon = 1e-12);
+        assert_abs_diff_eq!(wrap_angle(-3.0 * PI), PI, epsilon = 1e-12);
+        assert_abs_diff_eq!(wrap_angle(TAU + 0.25), 0.25, epsilon = 1e-12);
+        assert_abs_diff_eq!(wrap_angle(-TAU - 0.25), -0.25, epsilon = 1e-12);
+        assert_eq!(wrap_angle(PI), PI);
+        assert_eq!(wrap_angle(-PI), PI);
+        assert_eq!(wrap_angle(0.0), 0.0);
+        // Tiny angles already in range are returned unchanged.
+        assert_eq!(wrap_angle(-1e-300), -1e-300);
+        // Large angles stay in range.
+        for a in [1e6, -1e6, 1e15, -1e15, f64::MAX, f64::MIN] {
+            let w = wrap_angle(a);
+            assert!(w > -PI && w <= PI, "wrap_angle({a}) = {w}");
+        }
+    }
+
+    #[test]
+    fn wrap_angle_non_finite_is_zero() {
+        assert_eq!(wrap_angle(f64::NAN), 0.0);
+        assert_eq!(wrap_angle(f64::INFINITY), 0.0);
+        assert_eq!(wrap_angle(f64::NEG_INFINITY), 0.0);
+    }
+
+    #[test]
+    fn wrap_angle_positive_range() {
+        assert_abs_diff_eq!(wrap_angle_positive(-FRAC_PI_2), 1.5 * PI, epsilon = 1e-12);
+        assert_eq!(wrap_angle_positive(TAU), 0.0);
+        // -tiny rem 2 pi rounds to 2 pi; must come back as 0.
+        let w = wrap_angle_positive(-1e-18);
+        assert!((0.0..TAU).contains(&w));
+        assert_eq!(wrap_angle_positive(f64::NAN), 0.0);
+    }
+
+    #[test]
+    fn angle_diff_takes_short_way() {
+        assert_abs_diff_eq!(
+            angle_diff(-170f64.to_radians(), 170f64.to_radians()),
+            -20f64.to_radians(),
+            epsilon = 1e-12
+        );
+        assert_eq!(angle_diff(f64::NAN, 1.0), 0.0);
+    }
+
+    #[test]
+    fn heading_vec_and_angle_of_round_trip() {
+        for k in -12..=12 {
+            let theta = k as f64 * PI / 12.0;
+            let v = heading_vec(theta);
+            assert_abs_diff_eq!(v.length(), 1.0, epsilon = 1e-15);
+            assert_abs_diff_eq!(angle_of(v), wrap_angle(theta), epsilon = 1e-12);
+        }
+        assert_eq!(heading_vec(f64::NAN), DVec2::X);
+    }
+
+    #[test]
+    fn angle_of_degenerate() {
+        assert_eq!(angle_of(DVec2::ZERO), 0.0);
+        assert_eq!(angle_of(DVec2::new(f64::NAN, 1.0)), 0.0);
+        assert_eq!(angle_of(DVec2::new(-1.0, -0.0)), PI);
+        assert_eq!(angle_of(DVec2::new(-0.0, -0.0)), 0.0);
+    }
+}
