@@ -31,9 +31,13 @@
 //! ```
 
 pub mod angle;
+pub mod arc;
+pub mod bitangent;
 pub mod circle;
 pub mod tangent;
 
 pub use angle::{angle_diff, angle_of, heading_vec, wrap_angle, wrap_angle_positive};
+pub use arc::{TurnDirection, arc_length, sweep_angle};
+pub use bitangent::{bitangent, inner_tangents, outer_tangents};
 pub use circle::Circle;
 pub use tangent::tangent_points;
