@@ -1,1 +1,77 @@
-//! Placeholder for standoff-guidance.
+//! Vector field guidance laws for fixed-wing UAV standoff tracking: LVFG, TVFG and T+LVFG,
+//! with wind and target motion, on a sampled unicycle model.
+//!
+//! Equation numbers are those of the T+LVFG paper (`t-plus-lvfg-guidance`, section 2).
+//! Units are SI (m, s, rad); east = x, north = y, angles counter-clockwise from east.
+//! Everything is `f64` + [`glam::DVec2`]; no function panics or returns NaN for any input
+//! (degenerate input has a documented result).
+//!
+//! # Catalogue
+//! | Item | What | Paper |
+//! |---|---|---|
+//! | [`UavState`], [`UavLimits`], [`UavState::step`] | unicycle, turn-rate limit `min(w_max, V / r_min)`, heading-then-move step | eq. 2 |
+//! | [`Lvfg`] | Lyapunov vector field, unit-normalised | eq. 3 (CCW), eq. 4 (CW) |
+//! | [`Tvfg`] | fly at the tangent point of the orbit direction; keeps heading inside | eq. 5-7, Prop. 1 |
+//! | [`TPlusLvfg`] | TVFG outside the circle, LVFG inside and on it | section 2.3 |
+//! | [`TangentAim`] | paper tangent aim, or the sample-aware chord-midpoint aim | Prop. 3(i) |
+//! | [`GuidanceLaw`] | the common trait: `field`, `command`, `radius_m` | |
+//! | [`wind::solve_heading`], [`wind::follow_course`], [`wind::relative_velocity`] | wind triangle in the target-relative frame, best effort when infeasible | eq. 9-10 |
+//! | [`asb_bound_tlvfg`], [`asb_lvfg`] | average steady-state bias in closed form | Prop. 3(i), (ii) |
+//! | [`orbit_feasible`], [`min_orbit_radius_m`] | can the turn limit hold the orbit at all? | eq. 2 |
+//!
+//! # The sampled loop
+//! Each sample the law turns the UAV state relative to the target into a
+//! [`GuidanceCommand`] (heading solved from the wind triangle so that the relative velocity
+//! `V (cos theta, sin theta) + wind - target_vel` points along the field), and
+//! [`UavState::step`] turns toward it by at most `w_lim dt` and then moves straight for
+//! `dt`. This is the model behind Prop. 3 ([`prop3`] derives both formulas and notes where
+//! the paper is wrong).
+//!
+//! # Example
+//! Fly LVFG and T+LVFG around a stationary target and compare the measured steady-state
+//! bias with Prop. 3:
+//! ```
+//! use glam::DVec2;
+//! use standoff_guidance::*;
+//!
+//! fn mean_bias(law: &dyn GuidanceLaw, dt_s: f64) -> f64 {
+//!     let limits = UavLimits::constant_speed(14.0, 30f64.to_radians());
+//!     let mut uav = UavState::new(DVec2::new(300.0, 0.0), 0.0, 14.0);
+//!     let steps = (1000.0 / dt_s) as usize;
+//!     let mut sum = 0.0;
+//!     for k in 0..steps {
+//!         let input = GuidanceInput {
+//!             rel_pos: uav.pos, // target at the origin
+//!             target_vel: DVec2::ZERO,
+//!             wind_vel: DVec2::ZERO,
+//!             uav,
+//!             limits,
+//!             dt_s,
+//!         };
+//!         let cmd = law.command(&input);
+//!         uav.step(&cmd, &limits, DVec2::ZERO, dt_s);
+//!         if k >= steps / 2 {
+//!             sum += (uav.pos.length() - law.radius_m()).abs();
+//!         }
+//!     }
+//!     sum / (steps - steps / 2) as f64
+//! }
+//!
+//! let lvfg = mean_bias(&Lvfg::new(40.0, OrbitDirection::Ccw), 1.0);
+//! assert!((lvfg - asb_lvfg(40.0, 14.0, 1.0)).abs() < 1e-3 * lvfg); // 6.545 m
+//! let sampled = TPlusLvfg::new(40.0, OrbitDirection::Ccw).with_aim(TangentAim::ChordMidpoint);
+//! let tplus = mean_bias(&sampled, 1.0);
+//! assert!((tplus - asb_bound_tlvfg(40.0, 14.0, 1.0)).abs() < 1e-3); // 0.608 m
+//! ```
+
+pub mod field;
+pub mod prop3;
+pub mod uav;
+pub mod wind;
+
+pub use field::lvfg::Lvfg;
+pub use field::tplus::TPlusLvfg;
+pub use field::tvfg::{TangentAim, Tvfg};
+pub use field::{GuidanceCommand, GuidanceInput, GuidanceLaw, OrbitDirection};
+pub use prop3::{asb_bound_tlvfg, asb_lvfg, min_orbit_radius_m, orbit_feasible};
+pub use uav::{UavLimits, UavState};

@@ -1,0 +1,78 @@
+//! Guidance laws as vector fields: the [`GuidanceLaw`] trait, its input and output, and the
+//! three laws LVFG (eq. 3-4), TVFG (eq. 5-7) and T+LVFG.
+
+pub mod lvfg;
+pub mod tplus;
+pub mod tvfg;
+
+use glam::DVec2;
+
+use crate::{UavLimits, UavState};
+
+/// Sense of the standoff orbit about the target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum OrbitDirection {
+    /// Clockwise (eq. 4).
+    Cw,
+    /// Counter-clockwise, "anti-clockwise" in the paper (eq. 3).
+    #[default]
+    Ccw,
+}
+
+impl OrbitDirection {
+    /// `+1.0` for counter-clockwise, `-1.0` for clockwise: the sign of the cross product
+    /// `rel_pos x rel_vel` when orbiting in this direction.
+    pub fn sign(self) -> f64 {
+        match self {
+            Self::Ccw => 1.0,
+            Self::Cw => -1.0,
+        }
+    }
+}
+
+/// Everything a guidance law may use at one sample, in the target-relative frame of
+/// eq. 9-10.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GuidanceInput {
+    /// UAV position minus target position (m).
+    pub rel_pos: DVec2,
+    /// Target ground velocity (m/s).
+    pub target_vel: DVec2,
+    /// Wind velocity (m/s), the `W` of eq. 9-10.
+    pub wind_vel: DVec2,
+    /// Current UAV state (world frame; its heading and speed are what matter here).
+    pub uav: UavState,
+    /// UAV limits.
+    pub limits: UavLimits,
+    /// Sample period (s).
+    pub dt_s: f64,
+}
+
+/// A guidance law's output for one sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GuidanceCommand {
+    /// Desired heading (rad, CCW from east, in (-pi, pi]); always finite. The UAV turns
+    /// toward it by at most its turn-rate limit ([`UavState::step`]).
+    pub heading_rad: f64,
+    /// Desired airspeed (m/s); always finite and within the limits.
+    pub speed_m_s: f64,
+    /// False when no heading at this speed makes the relative velocity point along the
+    /// field (wind plus target speed too strong, see [`crate::wind`]); the heading is
+    /// then a best effort.
+    pub feasible: bool,
+}
+
+/// A guidance law: a field of desired relative-velocity directions around the target
+/// and the heading command that follows it.
+pub trait GuidanceLaw: Send + Sync {
+    /// Desired direction of the relative velocity at `rel_pos` (UAV minus target): a unit
+    /// vector, or zero where the law defines no direction. This is what the vector-field
+    /// figures plot.
+    fn field(&self, rel_pos: DVec2) -> DVec2;
+
+    /// Heading and speed command for one sample. Always finite, whatever the input.
+    fn command(&self, input: &GuidanceInput) -> GuidanceCommand;
+
+    /// Standoff radius `R_t` (m).
+    fn radius_m(&self) -> f64;
+}
