@@ -1,4 +1,4 @@
-//! Planar geometry for UAV standoff tracking: circles, tangent points, angle helpers.
+//! Planar geometry for UAV standoff tracking: circles, tangents, intersections, lens areas, angles.
 //!
 //! Everything is `f64` in SI units on [`glam::DVec2`]: metres, radians, east = +x, north = +y,
 //! angles counter-clockwise from east. Every function has a defined result for degenerate
@@ -7,12 +7,22 @@
 //!
 //! # Catalogue
 //!
-//! | Item | What it computes |
-//! |---|---|
-//! | [`Circle`] | centre + radius; [`Circle::contains`], [`Circle::signed_distance`] |
-//! | [`tangent_points`] | tangent points from a point to a circle, `(ccw, cw)` (eq. 5) |
-//! | [`wrap_angle`], [`wrap_angle_positive`], [`angle_diff`] | angle wrapping |
-//! | [`heading_vec`], [`angle_of`] | heading to unit vector and back |
+//! | Module | Item | What it computes |
+//! |---|---|---|
+//! | [`circle`] | [`Circle`] | centre + radius; [`Circle::contains`], [`Circle::signed_distance`], [`Circle::inflated`], [`Circle::point_at`], [`Circle::area`] |
+//! | [`tangent`] | [`tangent_points`] | tangent points from a point to a circle, `(ccw, cw)` (eq. 5) |
+//! | [`bitangent`](mod@bitangent) | [`bitangent()`] | tangent segment between two circles for given turning directions (points allowed) |
+//! | | [`outer_tangents`], [`inner_tangents`] | the two outer / inner common tangents |
+//! | [`intersect`] | [`line_circle_intersections`], [`segment_circle_intersections`] | sorted hit parameters (eq. 20, section 4) |
+//! | | [`segment_intersects_disc`] | does a segment touch a closed disc |
+//! | | [`circle_circle_intersections`] | intersection points of two circles (eq. 13) |
+//! | [`segment`] | [`segment_point_distance`], [`segment_closest_param`] | point-to-segment distance |
+//! | | [`segment_circle_clearance`] | signed clearance of a segment from a circle |
+//! | [`lens`] | [`lens_area`] | intersection area of two discs (eq. 13-16, `s_1` of Prop. 4) |
+//! | | [`circular_segment_area`] | area cut off by a chord |
+//! | [`arc`] | [`TurnDirection`], [`sweep_angle`], [`arc_length`] | arcs travelled CCW or CW |
+//! | [`angle`] | [`wrap_angle`], [`wrap_angle_positive`], [`angle_diff`] | angle wrapping |
+//! | | [`heading_vec`], [`angle_of`] | heading to unit vector and back |
 //!
 //! # Example
 //!
@@ -34,10 +44,19 @@ pub mod angle;
 pub mod arc;
 pub mod bitangent;
 pub mod circle;
+pub mod intersect;
+pub mod lens;
+pub mod segment;
 pub mod tangent;
 
 pub use angle::{angle_diff, angle_of, heading_vec, wrap_angle, wrap_angle_positive};
 pub use arc::{TurnDirection, arc_length, sweep_angle};
 pub use bitangent::{bitangent, inner_tangents, outer_tangents};
 pub use circle::Circle;
+pub use intersect::{
+    circle_circle_intersections, line_circle_intersections, segment_circle_intersections,
+    segment_intersects_disc,
+};
+pub use lens::{circular_segment_area, lens_area};
+pub use segment::{segment_circle_clearance, segment_closest_param, segment_point_distance};
 pub use tangent::tangent_points;
