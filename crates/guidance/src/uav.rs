@@ -65,13 +65,13 @@ impl UavLimits {
     /// Clamps `speed_m_s` to `[speed_min_m_s, speed_max_m_s]`.
     ///
     /// Edges: NaN speed gives `speed_min_m_s`; if `speed_min_m_s > speed_max_m_s` the
-    /// maximum wins; the result is never negative (negative limits count as 0) and
-    /// never NaN (NaN limits count as 0).
+    /// maximum wins; the result is never negative (negative limits count as 0), never NaN
+    /// (NaN limits count as 0) and never infinite (at most `f64::MAX`).
     pub fn clamp_speed(&self, speed_m_s: f64) -> f64 {
         let lo = non_negative(self.speed_min_m_s);
         let hi = non_negative(self.speed_max_m_s);
         let v = if speed_m_s.is_nan() { lo } else { speed_m_s };
-        v.max(lo).min(hi)
+        v.max(lo).min(hi).min(f64::MAX)
     }
 }
 

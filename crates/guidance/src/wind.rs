@@ -147,7 +147,6 @@ pub fn solve_heading(
 /// Edges: as [`solve_heading`]; a zero `course_dir` keeps the current heading.
 pub fn follow_course(course_dir: DVec2, input: &GuidanceInput) -> GuidanceCommand {
     let speed = input.limits.clamp_speed(input.uav.speed_m_s);
-    let speed = if speed.is_finite() { speed } else { f64::MAX };
     let sol = solve_heading(
         course_dir,
         input.wind_vel - input.target_vel,

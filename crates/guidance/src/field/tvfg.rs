@@ -159,7 +159,7 @@ pub(crate) fn keep_heading(input: &GuidanceInput) -> GuidanceCommand {
     let speed = input.limits.clamp_speed(input.uav.speed_m_s);
     GuidanceCommand {
         heading_rad: wrap_angle(input.uav.heading_rad),
-        speed_m_s: if speed.is_finite() { speed } else { f64::MAX },
+        speed_m_s: speed,
         feasible: true,
     }
 }

@@ -1,0 +1,8 @@
+//! Integration tests of standoff-guidance: the discrete loop against Prop. 3, wind and
+//! target motion, infeasible orbits, and property tests of the fields and commands.
+
+mod flight;
+mod grid;
+mod infeasible;
+mod moving;
+mod props;
