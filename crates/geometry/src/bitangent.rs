@@ -7,6 +7,13 @@
 use crate::{Circle, TurnDirection};
 use glam::DVec2;
 
+/// Relative tolerance on `|rho_b - rho_a| / d` below which circles count as touching.
+///
+/// Points and circles produced by computation (a tangent point, a UAV placed on an inflated
+/// obstacle) sit on a circle only up to rounding, a few `1e-16` relative; `1e-12` absorbs that
+/// with a wide margin and is far below any geometric scale of interest.
+pub const TOUCH_TOL: f64 = 1e-12;
+
 /// The tangent segment `(on_a, on_b)` that leaves circle `a` while travelling around it in
 /// direction `turn_a` and arrives on circle `b` to continue around it in direction `turn_b`.
 ///
@@ -22,10 +29,12 @@ use glam::DVec2;
 /// - A zero-radius circle (also a negative or NaN radius) is its centre; its direction does
 ///   not matter. With `a` a point and `turn_b = Ccw` this is the segment from `a.center` to the
 ///   CCW point of [`crate::tangent_points`]`(a.center, b)`.
-/// - `None` when the tangent does not exist: `|rho_b - rho_a| > d` (for an outer tangent one
-///   circle is strictly inside the other; for an inner one the circles overlap).
-/// - Touching circles (`|rho_b - rho_a| = d`): the segment has zero length, both endpoints at
-///   the point of contact.
+/// - `None` when the tangent does not exist: `|rho_b - rho_a| > d (1 + TOUCH_TOL)` (for an
+///   outer tangent one circle is strictly inside the other; for an inner one the circles
+///   overlap).
+/// - Touching circles (`|rho_b - rho_a| = d`, within the relative tolerance [`TOUCH_TOL`]):
+///   the segment has zero length, both endpoints at the point of contact. So a point lying on
+///   a circle up to rounding gets the zero-length tangent at itself rather than `None`.
 /// - `None` for coincident centres (`d = 0`): concentric circles have no common tangent, and
 ///   equal circles or coincident points have no defined one.
 /// - `None` for non-finite input or a result that overflows.
@@ -54,9 +63,11 @@ pub fn bitangent(
         return None;
     }
     let e = delta / d;
-    let k = (rho_b - rho_a) / d;
-    // `k` is NaN only for inf - inf radii; `k.abs() <= 1.0` rejects it.
-    if k.abs() <= 1.0 {
+    let mut k = (rho_b - rho_a) / d;
+    // `k` is NaN only for inf - inf radii; the comparison rejects it.
+    if k.abs() <= 1.0 + TOUCH_TOL {
+        // Within rounding of contact: clamp to exact contact (zero-length segment).
+        k = k.clamp(-1.0, 1.0);
         let h = ((1.0 - k) * (1.0 + k)).sqrt();
         let n = e * k + e.perp() * h;
         let on_a = a.center - n * rho_a;
@@ -73,7 +84,8 @@ pub fn bitangent(
 /// `bitangent(a, Ccw, b, Ccw)`), `[1]` has both on its right (`bitangent(a, Cw, b, Cw)`).
 ///
 /// Edge cases:
-/// - `None` when one circle lies strictly inside the other (`d < |r_a - r_b|`), for coincident
+/// - `None` when one circle lies strictly inside the other (`d < |r_a - r_b|`, beyond the
+///   relative tolerance [`TOUCH_TOL`]), for coincident
 ///   centres (`d = 0`: concentric, equal or coincident point circles), and for non-finite input.
 /// - Internally touching circles (`d = |r_a - r_b| > 0`): both tangents degenerate to the
 ///   zero-length segment at the point of contact.
@@ -101,8 +113,8 @@ pub fn outer_tangents(a: &Circle, b: &Circle) -> Option<[(DVec2, DVec2); 2]> {
 /// on its right and `b` on its left (`bitangent(a, Cw, b, Ccw)`).
 ///
 /// Edge cases:
-/// - `None` when the discs overlap (`d < r_a + r_b`), for coincident centres and for non-finite
-///   input.
+/// - `None` when the discs overlap (`d < r_a + r_b`, beyond the relative tolerance
+///   [`TOUCH_TOL`]), for coincident centres and for non-finite input.
 /// - Externally touching circles (`d = r_a + r_b > 0`): both tangents degenerate to the
 ///   zero-length segment at the point of contact.
 /// - Zero radius: with one point circle the inner tangents equal the outer ones in swapped
@@ -192,6 +204,19 @@ mod tests {
             assert_abs_diff_eq!((p - DVec2::new(2.0, 0.0)).length(), 0.0, epsilon = 1e-12);
             assert_abs_diff_eq!((q - DVec2::new(2.0, 0.0)).length(), 0.0, epsilon = 1e-12);
         }
+    }
+
+    #[test]
+    fn rounding_off_contact_is_contact() {
+        let c = Circle::new(DVec2::new(1.0, 2.0), 3.0);
+        // A point just inside the circle by rounding: zero-length tangent at itself.
+        let p = c.center + DVec2::new(3.0 * (1.0 - 1e-15), 0.0);
+        let (s, t) = bitangent(&Circle::point(p), Ccw, &c, Ccw).unwrap();
+        assert_eq!(s, p);
+        assert_abs_diff_eq!((t - p).length(), 0.0, epsilon = 1e-12);
+        // Clearly inside: none.
+        let q = c.center + DVec2::new(3.0 * (1.0 - 1e-9), 0.0);
+        assert!(bitangent(&Circle::point(q), Ccw, &c, Ccw).is_none());
     }
 
     #[test]

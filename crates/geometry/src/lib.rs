@@ -51,7 +51,7 @@ pub mod tangent;
 
 pub use angle::{angle_diff, angle_of, heading_vec, wrap_angle, wrap_angle_positive};
 pub use arc::{TurnDirection, arc_length, sweep_angle};
-pub use bitangent::{bitangent, inner_tangents, outer_tangents};
+pub use bitangent::{TOUCH_TOL, bitangent, inner_tangents, outer_tangents};
 pub use circle::Circle;
 pub use intersect::{
     circle_circle_intersections, line_circle_intersections, segment_circle_intersections,
@@ -60,3 +60,8 @@ pub use intersect::{
 pub use lens::{circular_segment_area, lens_area};
 pub use segment::{segment_circle_clearance, segment_closest_param, segment_point_distance};
 pub use tangent::tangent_points;
+
+/// The README's example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -21,9 +21,9 @@ proptest! {
         let d = a.center.distance(b.center);
         let rho = b.radius * tb.sign() - a.radius * ta.sign();
         match bitangent(&a, ta, &b, tb) {
-            None => prop_assert!(d == 0.0 || rho.abs() > d * (1.0 - 1e-12)),
+            None => prop_assert!(d == 0.0 || rho.abs() > d * (1.0 + 0.5e-12)),
             Some((p, q)) => {
-                prop_assert!(d > 0.0 && rho.abs() <= d * (1.0 + 1e-12));
+                prop_assert!(d > 0.0 && rho.abs() <= d * (1.0 + 2e-12));
                 prop_assert!(a.signed_distance(p).abs() <= 1e-12 * s);
                 prop_assert!(b.signed_distance(q).abs() <= 1e-12 * s);
                 let u = q - p;
@@ -46,19 +46,19 @@ proptest! {
     #[test]
     fn outer_and_inner_tangents_exist_as_geometry_says(a in circle(), b in circle()) {
         let d = a.center.distance(b.center);
-        let tol = 1e-12 * d;
+        let tol = 2e-12 * d;
         let outer = outer_tangents(&a, &b);
         let inner = inner_tangents(&a, &b);
         if d > (a.radius - b.radius).abs() + tol {
             prop_assert!(outer.is_some());
         }
-        if d < (a.radius - b.radius).abs() - tol || d == 0.0 {
+        if d + tol < (a.radius - b.radius).abs() || d == 0.0 {
             prop_assert!(outer.is_none());
         }
         if d > a.radius + b.radius + tol {
             prop_assert!(inner.is_some());
         }
-        if d < a.radius + b.radius - tol || d == 0.0 {
+        if d + tol < a.radius + b.radius || d == 0.0 {
             prop_assert!(inner.is_none());
         }
     }
