@@ -7,9 +7,10 @@ use std::f64::consts::{PI, TAU};
 
 /// Wraps an angle in radians to the half-open interval (-pi, pi].
 ///
-/// `pi` maps to `pi` and `-pi` maps to `pi`. The result is exact for inputs already in range
-/// and otherwise differs from the mathematically wrapped value only by the rounding of
-/// `a mod 2 pi`.
+/// `pi` maps to `pi` and `-pi` maps to `pi`. Inputs already in range are returned unchanged;
+/// others are reduced with the exact remainder modulo the `f64` value of `2 pi`
+/// ([`f64::rem_euclid`]), so an angle `k` turns out of range is off by about `k * 2.4e-16` rad
+/// (the representation error of `2 pi`), e.g. 4e-11 rad at `1e6` rad.
 ///
 /// Degenerate input: a non-finite angle (NaN or infinite) has no direction and gives `0.0`.
 ///

@@ -108,19 +108,25 @@ pub fn segment_intersects_disc(a: DVec2, b: DVec2, circle: &Circle) -> bool {
     crate::segment_circle_clearance(a, b, circle) <= 0.0
 }
 
-/// Chord of two partially overlapping circles, in units of `scale`:
+/// Common chord of two partially overlapping circles, in units of `scale`:
 /// `(x_a, x_b, h)` with `x_a`, `x_b` the signed distances from each centre to the radical line
 /// (towards the other centre) and `h` the half chord. Requires `|ra - rb| < d < ra + rb`.
 ///
 /// Scaled by `scale = max(ra, rb, d)` so no sum overflows, and written so that swapping the
 /// circles swaps `x_a` and `x_b` and leaves `h` bit-identical.
 pub(crate) struct Chord {
+    /// Signed distance from centre `a` to the chord, towards `b` (scaled).
     pub x_a: f64,
+    /// Signed distance from centre `b` to the chord, towards `a` (scaled).
     pub x_b: f64,
+    /// Half length of the chord (scaled).
     pub h: f64,
+    /// The unit of the other fields, `max(ra, rb, d)`.
     pub scale: f64,
 }
 
+/// The [`Chord`] of circles with radii `ra`, `rb` (>= 0, finite) and centre distance `d`;
+/// only meaningful for partial overlap, `|ra - rb| < d < ra + rb`.
 pub(crate) fn chord(ra: f64, rb: f64, d: f64) -> Chord {
     let scale = ra.max(rb).max(d);
     let (ra, rb, d) = (ra / scale, rb / scale, d / scale);
