@@ -21,8 +21,8 @@ use glam::DVec2;
 /// - Zero-length `ab` (the "line" is the point `a`): `[0.0]` if `a` is exactly on the circle,
 ///   else empty.
 /// - A zero-radius circle: `[t]` if the point lies exactly on the line, else empty.
-/// - Only finite parameters are returned: non-finite input, an overflowing `b - a` or an
-///   infinite radius (boundary at infinity) give an empty vector.
+/// - Only finite parameters are returned: non-finite input, an overflowing `b - a` or
+///   `center - a`, or an infinite radius (boundary at infinity) give an empty vector.
 ///
 /// ```
 /// use standoff_geometry::{line_circle_intersections, Circle};

@@ -31,7 +31,9 @@ pub fn segment_closest_param(a: DVec2, b: DVec2, p: DVec2) -> f64 {
 /// Inside the segment's span the distance is the perpendicular one, computed from a cross
 /// product (accurate far from the endpoints); otherwise the distance to the nearer endpoint.
 ///
-/// Edge cases: a zero-length segment gives `|p - a|`; non-finite input gives `+inf`.
+/// Edge cases: a zero-length segment gives `|p - a|`; non-finite input gives `+inf`; a
+/// segment whose length overflows `f64` (endpoints near `+-f64::MAX`) is measured from `a`
+/// alone.
 ///
 /// ```
 /// use standoff_geometry::segment_point_distance;
