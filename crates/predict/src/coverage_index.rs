@@ -1,0 +1,479 @@
+//! Fast exact weighted coverage: the particle weight inside a disc (eq. 18-19) from per-row
+//! prefix sums over a fine grid, with exact point tests only in the cells the disc boundary
+//! crosses.
+//!
+//! # Structure
+//!
+//! The particles are bucketed by a counting sort into the cells of a grid covering their
+//! bounding box, row by row (row-major), and a prefix sum of weight is kept over that order.
+//! The cells of one row are then contiguous in the sorted arrays, so the weight of any run of
+//! cells in a row is one subtraction of two prefix sums.
+//!
+//! A query (a disc of centre `c` and radius `r`) visits the rows the disc spans. In each row
+//! it computes, from the row's nearest and farthest `y` to `c`, the run of cells that lie
+//! entirely inside the disc (added in O(1) by the prefix sums) and the run of cells that
+//! meet it at all; only the particles of the cells in between, the ones the disc boundary
+//! crosses, are tested one by one. The cost per query is O(rows + particles in boundary
+//! cells): it does not grow with the number of particles inside the disc, which matters
+//! because the particles concentrate near the target and one field of view often holds
+//! most of them. The grid pitch is the build radius divided by `cells_per_radius`
+//! ([`DEFAULT_CELLS_PER_RADIUS`]), capped so the grid has at most
+//! `max(4096, 4 N)` cells.
+//!
+//! # Exactness
+//!
+//! A particle counts when `(p - c).length_squared() <= r * r`, exactly the test of
+//! [`brute_force_weight_within`]. Cells are classified as "inside" only with a safety margin
+//! (cell edges widened by about `1e-9` of the grid's extent, radius squared shrunk by a
+//! relative `1e-12`), so every particle of an inside cell passes that test in floating
+//! point too; boundary cells are tested with the same expression. The result therefore
+//! equals the brute-force sum up to the order of the floating-point additions.
+
+use glam::DVec2;
+
+/// Default grid resolution: cells per field-of-view radius.
+pub const DEFAULT_CELLS_PER_RADIUS: f64 = 16.0;
+
+/// Relative slack on the squared radius used to classify cells (see the module docs).
+const RADIUS_SLACK: f64 = 1e-12;
+
+/// Weighted particles bucketed for fast exact disc queries (see the [module docs](self)).
+///
+/// Build it once per planning cycle with [`CoverageIndex::build`] (or refill one with
+/// [`CoverageIndex::rebuild`] to reuse its buffers), then call
+/// [`CoverageIndex::weight_within`] or [`CoverageIndex::fraction_within`] for each candidate.
+///
+/// ```
+/// use glam::DVec2;
+/// use standoff_predict::coverage_index::{CoverageIndex, brute_force_weight_within};
+/// let pts: Vec<DVec2> = (0..1000).map(|i| DVec2::new((i % 37) as f64, (i / 37) as f64)).collect();
+/// let w = vec![1.0; pts.len()];
+/// let index = CoverageIndex::build(&pts, &w, 10.0);
+/// let c = DVec2::new(15.5, 12.0);
+/// assert_eq!(index.weight_within(c, 10.0), brute_force_weight_within(&pts, &w, c, 10.0));
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct CoverageIndex {
+    origin: DVec2,
+    cell_m: f64,
+    inv_cell: f64,
+    nx: usize,
+    ny: usize,
+    /// Margin (m) absorbing rounding in cell membership and cell edges.
+    margin_m: f64,
+    /// Offset of each cell's first particle in the sorted arrays; `nx * ny + 1` entries.
+    cell_start: Vec<u32>,
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    ws: Vec<f64>,
+    /// Prefix sums of `ws`; `len + 1` entries.
+    cum: Vec<f64>,
+    /// Scratch: cell of each accepted particle, in input order.
+    cell_of: Vec<u32>,
+    /// Scratch: input index of each accepted particle.
+    accepted: Vec<u32>,
+    /// Scratch: next free slot of each cell during the scatter.
+    cursor: Vec<u32>,
+    total_weight: f64,
+}
+
+/// Whether a particle takes part in coverage: finite position and finite positive weight.
+#[inline]
+fn usable(p: DVec2, w: f64) -> bool {
+    p.is_finite() && w.is_finite() && w > 0.0
+}
+
+/// Sum of the weights of the particles with `(p - c).length_squared() <= r * r`, by testing
+/// every particle (the N x M reference for [`CoverageIndex`]).
+///
+/// Particles with a non-finite coordinate or a weight that is not finite and positive are
+/// ignored, as in the index. A NaN or negative radius gives `0`.
+///
+/// ```
+/// use glam::DVec2;
+/// use standoff_predict::coverage_index::brute_force_weight_within;
+/// let pts = [DVec2::ZERO, DVec2::new(3.0, 4.0), DVec2::new(6.0, 0.0)];
+/// assert_eq!(brute_force_weight_within(&pts, &[1.0, 2.0, 4.0], DVec2::ZERO, 5.0), 3.0);
+/// ```
+pub fn brute_force_weight_within(
+    positions: &[DVec2],
+    weights: &[f64],
+    center: DVec2,
+    radius_m: f64,
+) -> f64 {
+    if radius_m.is_nan() || radius_m < 0.0 {
+        return 0.0;
+    }
+    let r2 = radius_m * radius_m;
+    positions
+        .iter()
+        .zip(weights)
+        .filter(|&(&p, &w)| usable(p, w) && (p - center).length_squared() <= r2)
+        .map(|(_, &w)| w)
+        .sum()
+}
+
+impl CoverageIndex {
+    /// Builds the index for discs of radius about `fov_radius_m`, with the default
+    /// resolution. Pairs of `positions` and `weights` beyond the shorter slice are ignored,
+    /// as are particles with a non-finite coordinate or a weight that is not finite and
+    /// positive. A non-finite or non-positive `fov_radius_m` only affects speed (the pitch
+    /// then follows the particles' extent), never the results.
+    pub fn build(positions: &[DVec2], weights: &[f64], fov_radius_m: f64) -> Self {
+        let mut index = Self::default();
+        index.rebuild(positions, weights, fov_radius_m, DEFAULT_CELLS_PER_RADIUS);
+        index
+    }
+
+    /// Refills this index (reusing its buffers) with a grid pitch of
+    /// `fov_radius_m / cells_per_radius`; see [`CoverageIndex::build`]. A non-finite or
+    /// non-positive `cells_per_radius` means the default.
+    pub fn rebuild(
+        &mut self,
+        positions: &[DVec2],
+        weights: &[f64],
+        fov_radius_m: f64,
+        cells_per_radius: f64,
+    ) {
+        let n_in = positions
+            .len()
+            .min(weights.len())
+            .min(u32::MAX as usize - 1);
+        self.accepted.clear();
+        let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+        for i in 0..n_in {
+            let (p, w) = (positions[i], weights[i]);
+            if usable(p, w) {
+                self.accepted.push(i as u32);
+                lo = lo.min(p);
+                hi = hi.max(p);
+            }
+        }
+        let n = self.accepted.len();
+        self.xs.clear();
+        self.ys.clear();
+        self.ws.clear();
+        self.cum.clear();
+        self.cell_start.clear();
+        self.total_weight = 0.0;
+        if n == 0 {
+            self.nx = 0;
+            self.ny = 0;
+            self.cell_start.push(0);
+            self.cum.push(0.0);
+            return;
+        }
+        let extent = hi - lo;
+        let span = extent.x.max(extent.y);
+        let per_radius = if cells_per_radius.is_finite() && cells_per_radius > 0.0 {
+            cells_per_radius
+        } else {
+            DEFAULT_CELLS_PER_RADIUS
+        };
+        let mut cell = if fov_radius_m.is_finite() && fov_radius_m > 0.0 {
+            fov_radius_m / per_radius
+        } else {
+            span / 64.0
+        };
+        if !(cell.is_finite() && cell > 0.0) {
+            cell = 1.0;
+        }
+        // Do not let the grid be much finer than the particle cloud warrants.
+        let max_cells = (4 * n).max(4096) as f64;
+        let cells_for = |c: f64| ((extent.x / c).floor() + 1.0) * ((extent.y / c).floor() + 1.0);
+        while cells_for(cell) > max_cells {
+            cell *= 1.25;
+        }
+        let (nx, ny) = (
+            (extent.x / cell).floor() as usize + 1,
+            (extent.y / cell).floor() as usize + 1,
+        );
+        self.origin = lo;
+        self.cell_m = cell;
+        self.inv_cell = 1.0 / cell;
+        self.nx = nx;
+        self.ny = ny;
+        self.margin_m = 1e-9 * (span + cell + lo.abs().max_element() + hi.abs().max_element());
+
+        // Counting sort by cell, row-major.
+        self.cell_of.clear();
+        self.cell_start.resize(nx * ny + 1, 0);
+        for &i in &self.accepted {
+            let p = positions[i as usize];
+            let ix = (((p.x - lo.x) * self.inv_cell) as usize).min(nx - 1);
+            let iy = (((p.y - lo.y) * self.inv_cell) as usize).min(ny - 1);
+            let c = iy * nx + ix;
+            self.cell_of.push(c as u32);
+            self.cell_start[c + 1] += 1;
+        }
+        for c in 0..nx * ny {
+            self.cell_start[c + 1] += self.cell_start[c];
+        }
+        self.xs.resize(n, 0.0);
+        self.ys.resize(n, 0.0);
+        self.ws.resize(n, 0.0);
+        // Scatter with a running cursor per cell.
+        self.cursor.clear();
+        self.cursor.extend_from_slice(&self.cell_start[..nx * ny]);
+        for (k, &i) in self.accepted.iter().enumerate() {
+            let c = self.cell_of[k] as usize;
+            let slot = self.cursor[c] as usize;
+            self.cursor[c] += 1;
+            let p = positions[i as usize];
+            self.xs[slot] = p.x;
+            self.ys[slot] = p.y;
+            self.ws[slot] = weights[i as usize];
+        }
+        self.cum.reserve(n + 1);
+        let mut acc = 0.0;
+        self.cum.push(0.0);
+        for &w in &self.ws {
+            acc += w;
+            self.cum.push(acc);
+        }
+        self.total_weight = acc;
+    }
+
+    /// Number of particles held (those with finite position and positive weight).
+    pub fn len(&self) -> usize {
+        self.ws.len()
+    }
+
+    /// Whether the index holds no particle.
+    pub fn is_empty(&self) -> bool {
+        self.ws.is_empty()
+    }
+
+    /// Total weight of the particles held.
+    pub fn total_weight(&self) -> f64 {
+        self.total_weight
+    }
+
+    /// Grid pitch in m and grid size `(columns, rows)`.
+    pub fn grid(&self) -> (f64, usize, usize) {
+        (self.cell_m, self.nx, self.ny)
+    }
+
+    /// Share of the total weight inside the disc: eq. 19 with weights (`0` for an empty
+    /// index).
+    pub fn fraction_within(&self, center: DVec2, radius_m: f64) -> f64 {
+        if self.total_weight > 0.0 {
+            (self.weight_within(center, radius_m) / self.total_weight).clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
+    }
+
+    /// Sum of the weights of the particles with `(p - center).length_squared() <= r^2`
+    /// (eq. 18-19), equal to [`brute_force_weight_within`] up to floating-point summation
+    /// order. Any radius works; the index is fastest for radii near the one it was built for.
+    /// A NaN or negative radius or a non-finite centre gives `0`; an infinite radius gives
+    /// the total weight.
+    pub fn weight_within(&self, center: DVec2, radius_m: f64) -> f64 {
+        if self.is_empty() || radius_m.is_nan() || radius_m < 0.0 || !center.is_finite() {
+            return 0.0;
+        }
+        if radius_m.is_infinite() {
+            return self.total_weight;
+        }
+        let r2 = radius_m * radius_m;
+        let r2_in = r2 * (1.0 - RADIUS_SLACK);
+        let r2_out = r2 * (1.0 + RADIUS_SLACK);
+        let e = self.margin_m;
+        let (ox, oy) = (self.origin.x, self.origin.y);
+        let (cx, cy) = (center.x, center.y);
+        let (nx, ny) = (self.nx as f64, self.ny as f64);
+        let inv = self.inv_cell;
+        let cell = self.cell_m;
+        let r_out = r2_out.sqrt() + e;
+
+        let row_lo = ((cy - r_out - oy) * inv).floor();
+        let row_hi = ((cy + r_out - oy) * inv).floor();
+        if row_hi < 0.0 || row_lo >= ny {
+            return 0.0;
+        }
+        let j0 = row_lo.max(0.0) as usize;
+        let j1 = row_hi.min(ny - 1.0) as usize;
+
+        let mut sum = 0.0;
+        for j in j0..=j1 {
+            let y_lo = oy + j as f64 * cell - e;
+            let y_hi = oy + (j + 1) as f64 * cell + e;
+            let dy_near = if cy < y_lo {
+                y_lo - cy
+            } else if cy > y_hi {
+                cy - y_hi
+            } else {
+                0.0
+            };
+            let dy_near2 = dy_near * dy_near;
+            if dy_near2 > r2_out {
+                continue;
+            }
+            let hw_out = (r2_out - dy_near2).sqrt() + e;
+            let col_lo = ((cx - hw_out - ox) * inv).floor();
+            let col_hi = ((cx + hw_out - ox) * inv).floor();
+            if col_hi < 0.0 || col_lo >= nx {
+                continue;
+            }
+            let i_lo = col_lo.max(0.0) as usize;
+            let i_hi = col_hi.min(nx - 1.0) as usize;
+            let base = j * self.nx;
+            let start = self.cell_start[base + i_lo] as usize;
+            let end = self.cell_start[base + i_hi + 1] as usize;
+            if start == end {
+                continue;
+            }
+            let dy_far = (cy - y_lo).max(y_hi - cy);
+            let dy_far2 = dy_far * dy_far;
+            if dy_far2 < r2_in {
+                let hw_in = (r2_in - dy_far2).sqrt();
+                // Cells whose widened x-range lies inside [cx - hw_in, cx + hw_in].
+                let a = ((cx - hw_in + e - ox) * inv).ceil();
+                let b = ((cx + hw_in - e - ox) * inv).floor() - 1.0;
+                let a = a.max(i_lo as f64);
+                let b = b.min(i_hi as f64);
+                if a <= b {
+                    let (a, b) = (a as usize, b as usize);
+                    let in_start = self.cell_start[base + a] as usize;
+                    let in_end = self.cell_start[base + b + 1] as usize;
+                    sum += self.cum[in_end] - self.cum[in_start];
+                    sum += self.exact(start, in_start, cx, cy, r2);
+                    sum += self.exact(in_end, end, cx, cy, r2);
+                    continue;
+                }
+            }
+            sum += self.exact(start, end, cx, cy, r2);
+        }
+        sum
+    }
+
+    /// Exact test of the sorted particles `from..to`.
+    #[inline]
+    fn exact(&self, from: usize, to: usize, cx: f64, cy: f64, r2: f64) -> f64 {
+        let xs = &self.xs[from..to];
+        let ys = &self.ys[from..to];
+        let ws = &self.ws[from..to];
+        let mut s = 0.0;
+        for ((&x, &y), &w) in xs.iter().zip(ys).zip(ws) {
+            let dx = x - cx;
+            let dy = y - cy;
+            if dx * dx + dy * dy <= r2 {
+                s += w;
+            }
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_abs_diff_eq;
+    use rand::{Rng, SeedableRng};
+    use rand_pcg::Pcg64;
+
+    fn cloud(n: usize, seed: u64) -> (Vec<DVec2>, Vec<f64>) {
+        let mut rng = Pcg64::seed_from_u64(seed);
+        let pts = (0..n)
+            .map(|_| DVec2::new(rng.random_range(-50.0..50.0), rng.random_range(-20.0..30.0)))
+            .collect();
+        let w = (0..n).map(|_| rng.random_range(0.0..1.0)).collect();
+        (pts, w)
+    }
+
+    #[test]
+    fn matches_brute_force_on_random_discs() {
+        let (pts, w) = cloud(5000, 1);
+        let index = CoverageIndex::build(&pts, &w, 12.0);
+        let mut rng = Pcg64::seed_from_u64(2);
+        for _ in 0..500 {
+            let c = DVec2::new(rng.random_range(-70.0..70.0), rng.random_range(-40.0..50.0));
+            let r = rng.random_range(0.0..40.0);
+            let brute = brute_force_weight_within(&pts, &w, c, r);
+            assert_abs_diff_eq!(index.weight_within(c, r), brute, epsilon = 1e-9);
+        }
+    }
+
+    #[test]
+    fn points_exactly_on_the_circle_count() {
+        // Lattice points on circles of integer radius (Pythagorean triples) sit exactly on
+        // the boundary; they must count, as in the brute-force test.
+        let pts: Vec<DVec2> = (-30..=30)
+            .flat_map(|x| (-30..=30).map(move |y| DVec2::new(x as f64, y as f64)))
+            .collect();
+        let w = vec![1.0; pts.len()];
+        for cells in [1.0, 4.0, 16.0, 64.0] {
+            let mut index = CoverageIndex::default();
+            index.rebuild(&pts, &w, 25.0, cells);
+            for r in [5.0, 13.0, 25.0] {
+                let brute = brute_force_weight_within(&pts, &w, DVec2::ZERO, r);
+                assert_eq!(
+                    index.weight_within(DVec2::ZERO, r),
+                    brute,
+                    "r {r} cells {cells}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn ignores_unusable_particles_like_brute_force() {
+        let pts = [
+            DVec2::ZERO,
+            DVec2::new(f64::NAN, 0.0),
+            DVec2::new(1.0, 1.0),
+            DVec2::new(2.0, 0.0),
+        ];
+        let w = [1.0, 5.0, -2.0, f64::INFINITY];
+        let index = CoverageIndex::build(&pts, &w, 3.0);
+        assert_eq!(index.len(), 1);
+        assert_eq!(index.weight_within(DVec2::ZERO, 3.0), 1.0);
+        assert_eq!(brute_force_weight_within(&pts, &w, DVec2::ZERO, 3.0), 1.0);
+    }
+
+    #[test]
+    fn degenerate_queries() {
+        let (pts, w) = cloud(100, 3);
+        let index = CoverageIndex::build(&pts, &w, 10.0);
+        assert_eq!(index.weight_within(DVec2::ZERO, f64::NAN), 0.0);
+        assert_eq!(index.weight_within(DVec2::ZERO, -1.0), 0.0);
+        assert_eq!(index.weight_within(DVec2::new(f64::NAN, 0.0), 5.0), 0.0);
+        assert_abs_diff_eq!(
+            index.weight_within(DVec2::ZERO, f64::INFINITY),
+            w.iter().sum::<f64>(),
+            epsilon = 1e-12
+        );
+        assert_eq!(index.weight_within(DVec2::new(1e6, 0.0), 10.0), 0.0);
+        let empty = CoverageIndex::build(&[], &[], 10.0);
+        assert_eq!(empty.weight_within(DVec2::ZERO, 10.0), 0.0);
+        assert_eq!(empty.fraction_within(DVec2::ZERO, 10.0), 0.0);
+    }
+
+    #[test]
+    fn coincident_particles_and_zero_radius() {
+        let pts = vec![DVec2::new(3.0, 3.0); 10];
+        let w = vec![0.1; 10];
+        let index = CoverageIndex::build(&pts, &w, 0.0);
+        assert_abs_diff_eq!(
+            index.weight_within(DVec2::new(3.0, 3.0), 0.0),
+            1.0,
+            epsilon = 1e-12
+        );
+        assert_eq!(index.weight_within(DVec2::new(3.0, 3.1), 0.05), 0.0);
+        assert_abs_diff_eq!(
+            index.fraction_within(DVec2::new(3.0, 3.1), 0.2),
+            1.0,
+            epsilon = 1e-12
+        );
+    }
+
+    #[test]
+    fn grid_is_capped_for_sparse_wide_clouds() {
+        let pts = vec![DVec2::ZERO, DVec2::new(1e5, 1e5)];
+        let index = CoverageIndex::build(&pts, &[1.0, 1.0], 1.0);
+        let (_, nx, ny) = index.grid();
+        assert!(nx * ny <= 4096, "{nx} x {ny}");
+        assert_eq!(index.weight_within(DVec2::new(1e5, 1e5), 1.0), 1.0);
+    }
+}

@@ -1,0 +1,722 @@
+//! The particle predictor (section 3.3): road or free-space particles, measurement update
+//! with negative information, systematic resampling, re-initialisation, and the estimate.
+//!
+//! # One cycle
+//!
+//! 1. [`ParticlePredictor::predict`]: every particle moves by the target motion model.
+//! 2. [`ParticlePredictor::update`]: on a [`Observation::Detection`] at `z`, each weight is
+//!    multiplied by the likelihood `P_d [x in FOV] N(z; x, sigma^2 I)`; on a
+//!    [`Observation::Miss`], the weights of particles inside the field of view are
+//!    multiplied by `1 - P_d` (negative information: an empty field of view pushes
+//!    probability mass out of it), those outside keep theirs. Weights are then normalised.
+//! 3. [`ParticlePredictor::resample_if_needed`]: systematic resampling when the effective
+//!    sample size falls below `resample_threshold * N`.
+//! 4. [`ParticlePredictor::estimate`]: weighted mean, mean velocity and spread.
+//!
+//! # Re-initialisation (weights never all vanish)
+//!
+//! - **Detection far from every particle.** If no particle with positive weight lies inside
+//!   the field of view within `gate_sigmas * sigma` of the measurement, the cloud is
+//!   inconsistent with it: all particles are redrawn around the measurement
+//!   ([`Reinitialisation::AroundMeasurement`]): positions `z + N(0, sigma^2 I)` (snapped to
+//!   the road for road particles), road speeds uniform between the limits, free-space
+//!   velocities the old cloud's mean velocity plus the prior's velocity noise; equal weights.
+//!   Otherwise the likelihood is applied relative to the best particle's, so the weights
+//!   cannot underflow to zero together.
+//! - **Miss with the whole cloud in view** (possible only for `P_d = 1`). All particles are
+//!   redrawn around the current estimate with standard deviation `spread + fov_radius` per
+//!   axis, so most land outside the field of view, and the miss is applied again
+//!   ([`Reinitialisation::Widened`]). If that still leaves no weight (every redrawn particle
+//!   fell in view), the redrawn particles keep equal weights
+//!   ([`Reinitialisation::UniformWeights`]).
+
+use std::sync::Arc;
+
+use glam::DVec2;
+use rand::Rng;
+use rand_distr::StandardNormal;
+use rand_pcg::Pcg64;
+use standoff_targets::{RoadMotion, RoadNetwork, RoadPosition};
+
+use crate::error::{PredictError, finite, non_negative, positive};
+use crate::motion::FreeSpaceMotion;
+use crate::resample::{effective_sample_size, systematic_resample_into};
+use crate::sensor::{Observation, SensorModel};
+
+/// The initial target information (section 3.3: "the UAV has been given the initial state
+/// ... about the target").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TargetPrior {
+    /// Initial target position, m.
+    pub pos: DVec2,
+    /// Standard deviation of the initial position per axis, m (0: known exactly).
+    pub pos_std_m: f64,
+    /// Initial target velocity, m/s. Road particles use only its direction (to pick the
+    /// driving direction; zero: each direction with probability 1/2) and draw their speed
+    /// uniformly between the road motion's limits (section 3.3).
+    pub vel: DVec2,
+    /// Standard deviation of the initial velocity per axis, m/s (free-space particles only).
+    pub vel_std_m_s: f64,
+}
+
+/// Tuning of a [`ParticlePredictor`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PredictorConfig {
+    /// Number of particles `N` (the paper uses 100).
+    pub particle_count: usize,
+    /// Resample when the effective sample size is below this fraction of `N`, in `[0, 1]`
+    /// (0: never, 1: every cycle).
+    pub resample_threshold: f64,
+    /// Detections farther than this many noise standard deviations from every particle
+    /// re-initialise the cloud around the measurement (> 0).
+    pub gate_sigmas: f64,
+}
+
+impl Default for PredictorConfig {
+    /// 100 particles (as in the paper's figure 14), resampling below ESS = N / 2, gate at
+    /// 6 standard deviations.
+    fn default() -> Self {
+        Self {
+            particle_count: 100,
+            resample_threshold: 0.5,
+            gate_sigmas: 6.0,
+        }
+    }
+}
+
+/// How an update recovered from a cloud that the observation ruled out (see the
+/// [module docs](self)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reinitialisation {
+    /// Redrawn around the measurement after a detection far from every particle.
+    AroundMeasurement,
+    /// Redrawn around the estimate, widened by the field of view, after a miss with the
+    /// whole cloud in view; the miss then applied again.
+    Widened,
+    /// As `Widened`, but every redrawn particle was in view too: equal weights kept.
+    UniformWeights,
+}
+
+/// Result of one [`ParticlePredictor::update`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UpdateReport {
+    /// The re-initialisation that happened, if any.
+    pub reinitialised: Option<Reinitialisation>,
+    /// Effective sample size after the update (before any resampling).
+    pub ess: f64,
+}
+
+/// The weighted summary of the particles, reported every cycle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Estimate {
+    /// Weighted mean position, m.
+    pub mean: DVec2,
+    /// Weighted mean velocity, m/s.
+    pub mean_vel: DVec2,
+    /// Spread: weighted RMS distance of the particles from the mean, m.
+    pub spread_m: f64,
+    /// Effective sample size `1 / sum w^2`.
+    pub ess: f64,
+}
+
+#[derive(Debug, Clone)]
+enum Kind {
+    Free {
+        motion: FreeSpaceMotion,
+        vel: Vec<DVec2>,
+    },
+    Road {
+        network: Arc<RoadNetwork>,
+        motion: RoadMotion,
+        lanes: Vec<RoadPosition>,
+        /// Base speed of each particle, drawn once (as `RoadWalker` does), m/s.
+        base_speed: Vec<f64>,
+        /// Speed actually driven in the last step, m/s.
+        speed: Vec<f64>,
+    },
+}
+
+/// A particle approximation of the target's predicted state (section 3.3): positions,
+/// normalised weights, and per-particle motion state (velocity in free space; lane, base
+/// speed and last speed on roads).
+///
+/// ```
+/// use glam::DVec2;
+/// use rand::SeedableRng;
+/// use standoff_predict::{
+///     FreeSpaceMotion, Observation, ParticlePredictor, PredictorConfig, SensorModel, TargetPrior,
+/// };
+/// let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
+/// let prior = TargetPrior { pos: DVec2::new(100.0, 0.0), pos_std_m: 10.0, vel: DVec2::new(5.0, 0.0), vel_std_m_s: 1.0 };
+/// let config = PredictorConfig { particle_count: 500, ..PredictorConfig::default() };
+/// let motion = FreeSpaceMotion::new(0.1, 12.0)?;
+/// let mut pf = ParticlePredictor::free_space(motion, &prior, &config, &mut rng)?;
+/// let sensor = SensorModel::new(60.0, 1.0, 2.0)?;
+/// pf.predict(1.0, &mut rng);
+/// pf.update(&sensor, DVec2::new(90.0, 0.0), &Observation::Detection(DVec2::new(105.0, 1.0)), &mut rng);
+/// pf.resample_if_needed(&mut rng);
+/// let est = pf.estimate();
+/// assert!((est.mean - DVec2::new(105.0, 1.0)).length() < 3.0);
+/// # Ok::<(), standoff_predict::PredictError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct ParticlePredictor {
+    kind: Kind,
+    pos: Vec<DVec2>,
+    weights: Vec<f64>,
+    prior: TargetPrior,
+    config: PredictorConfig,
+    scratch_idx: Vec<usize>,
+}
+
+fn validate(prior: &TargetPrior, config: &PredictorConfig) -> Result<(), PredictError> {
+    finite("prior.pos", prior.pos)?;
+    non_negative("prior.pos_std_m", prior.pos_std_m)?;
+    finite("prior.vel", prior.vel)?;
+    non_negative("prior.vel_std_m_s", prior.vel_std_m_s)?;
+    if config.particle_count == 0 {
+        return Err(PredictError::NoParticles);
+    }
+    crate::error::probability("resample_threshold", config.resample_threshold)?;
+    positive("gate_sigmas", config.gate_sigmas)?;
+    Ok(())
+}
+
+/// A standard normal 2-vector.
+fn normal2(rng: &mut Pcg64) -> DVec2 {
+    DVec2::new(rng.sample(StandardNormal), rng.sample(StandardNormal))
+}
+
+impl ParticlePredictor {
+    /// Free-space (nearly-constant-velocity) particles drawn from the prior: positions
+    /// `pos + N(0, pos_std^2 I)`, velocities `vel + N(0, vel_std^2 I)` scaled back to the
+    /// speed limit; equal weights.
+    ///
+    /// # Errors
+    /// [`PredictError`] for a non-finite prior, a negative standard deviation, zero
+    /// particles, a resample threshold outside `[0, 1]` or a non-positive gate.
+    pub fn free_space(
+        motion: FreeSpaceMotion,
+        prior: &TargetPrior,
+        config: &PredictorConfig,
+        rng: &mut Pcg64,
+    ) -> Result<Self, PredictError> {
+        validate(prior, config)?;
+        let motion = FreeSpaceMotion::new(motion.accel_noise_m_s_per_sqrt_s, motion.speed_max_m_s)?;
+        let n = config.particle_count;
+        let mut pf = Self {
+            kind: Kind::Free {
+                motion,
+                vel: vec![DVec2::ZERO; n],
+            },
+            pos: vec![DVec2::ZERO; n],
+            weights: vec![1.0 / n as f64; n],
+            prior: *prior,
+            config: *config,
+            scratch_idx: Vec::new(),
+        };
+        pf.redraw(prior.pos, prior.pos_std_m, prior.vel, rng);
+        Ok(pf)
+    }
+
+    /// Road particles drawn from the prior (section 3.3): each at the road point closest to
+    /// `pos + N(0, pos_std^2 I)`, driving in the lane direction closer to the prior velocity
+    /// (either direction with probability 1/2 when it is zero), with a base speed uniform in
+    /// `[speed_min, speed_max]`. They then move exactly like `standoff_targets::RoadWalker`
+    /// (speed noise, equal-probability branching, U-turns, dead-end turn-around, one-way
+    /// streets), via [`RoadNetwork::advance`].
+    ///
+    /// # Errors
+    /// As [`ParticlePredictor::free_space`], and [`PredictError::Target`] for invalid road
+    /// motion.
+    pub fn road(
+        network: Arc<RoadNetwork>,
+        motion: RoadMotion,
+        prior: &TargetPrior,
+        config: &PredictorConfig,
+        rng: &mut Pcg64,
+    ) -> Result<Self, PredictError> {
+        validate(prior, config)?;
+        motion.validate()?;
+        let n = config.particle_count;
+        let start = network.closest(prior.pos);
+        let mut pf = Self {
+            kind: Kind::Road {
+                network,
+                motion,
+                lanes: vec![start; n],
+                base_speed: vec![0.0; n],
+                speed: vec![0.0; n],
+            },
+            pos: vec![DVec2::ZERO; n],
+            weights: vec![1.0 / n as f64; n],
+            prior: *prior,
+            config: *config,
+            scratch_idx: Vec::new(),
+        };
+        pf.redraw(prior.pos, prior.pos_std_m, prior.vel, rng);
+        Ok(pf)
+    }
+
+    /// Redraws every particle around `center` with per-axis standard deviation `std_m`, with
+    /// velocity `vel` (free space: plus the prior's velocity noise; road: direction only),
+    /// and sets equal weights.
+    fn redraw(&mut self, center: DVec2, std_m: f64, vel: DVec2, rng: &mut Pcg64) {
+        let n = self.pos.len();
+        let vel_std = self.prior.vel_std_m_s;
+        match &mut self.kind {
+            Kind::Free { motion, vel: v } => {
+                for (p, v) in self.pos.iter_mut().zip(v.iter_mut()) {
+                    *p = center + std_m * normal2(rng);
+                    let draw = if vel_std > 0.0 {
+                        vel + vel_std * normal2(rng)
+                    } else {
+                        vel
+                    };
+                    *v = motion.clamp_speed(draw);
+                }
+            }
+            Kind::Road {
+                network,
+                motion,
+                lanes,
+                base_speed,
+                speed,
+            } => {
+                let dir = if vel.length_squared() > 0.0 && vel.is_finite() {
+                    Some(vel)
+                } else {
+                    None
+                };
+                for i in 0..n {
+                    let p = center + std_m * normal2(rng);
+                    let lane = match dir {
+                        Some(d) => network.closest_towards(p, d),
+                        None => {
+                            let lane = network.closest(p);
+                            match network.reverse(&lane) {
+                                Some(rev) if rng.random::<bool>() => rev,
+                                _ => lane,
+                            }
+                        }
+                    };
+                    lanes[i] = lane;
+                    base_speed[i] = motion.sample_base_speed(rng);
+                    speed[i] = base_speed[i];
+                    self.pos[i] = network.point(&lane);
+                }
+            }
+        }
+        self.weights.fill(1.0 / n as f64);
+    }
+
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+
+    /// Always `false`: a predictor holds at least one particle.
+    pub fn is_empty(&self) -> bool {
+        self.pos.is_empty()
+    }
+
+    /// Particle positions, m.
+    pub fn positions(&self) -> &[DVec2] {
+        &self.pos
+    }
+
+    /// Normalised particle weights (they sum to 1).
+    pub fn weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    /// Road positions of road particles (`None` for free-space particles).
+    pub fn road_positions(&self) -> Option<&[RoadPosition]> {
+        match &self.kind {
+            Kind::Road { lanes, .. } => Some(lanes),
+            Kind::Free { .. } => None,
+        }
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &PredictorConfig {
+        &self.config
+    }
+
+    /// Effective sample size of the current weights, in `[1, N]`.
+    pub fn effective_sample_size(&self) -> f64 {
+        effective_sample_size(&self.weights)
+    }
+
+    /// Moves every particle by the motion model over `dt_s`. A `dt_s` that is not finite
+    /// and positive leaves the particles unchanged (as for the target models).
+    pub fn predict(&mut self, dt_s: f64, rng: &mut Pcg64) {
+        if !(dt_s.is_finite() && dt_s > 0.0) {
+            return;
+        }
+        match &mut self.kind {
+            Kind::Free { motion, vel } => {
+                let std = motion.accel_std(dt_s);
+                for (p, v) in self.pos.iter_mut().zip(vel.iter_mut()) {
+                    motion.step(p, v, dt_s, std, rng);
+                }
+            }
+            Kind::Road {
+                network,
+                motion,
+                lanes,
+                base_speed,
+                speed,
+            } => {
+                let inv_dt = 1.0 / dt_s;
+                for i in 0..self.pos.len() {
+                    let s = motion.sample_step_speed(base_speed[i], rng);
+                    let driven =
+                        network.advance(&mut lanes[i], s * dt_s, motion.u_turn_probability, rng);
+                    speed[i] = driven * inv_dt;
+                    self.pos[i] = network.point(&lanes[i]);
+                }
+            }
+        }
+    }
+
+    /// Applies one sensor look from `uav_pos` (see the [module docs](self) for the
+    /// likelihoods and the re-initialisation rules) and normalises the weights. `rng` is
+    /// used only when the cloud is re-initialised.
+    pub fn update(
+        &mut self,
+        sensor: &SensorModel,
+        uav_pos: DVec2,
+        observation: &Observation,
+        rng: &mut Pcg64,
+    ) -> UpdateReport {
+        let reinitialised = match *observation {
+            Observation::Detection(z) => self.update_detection(sensor, uav_pos, z, rng),
+            Observation::Miss => self.update_miss(sensor, uav_pos, rng),
+        };
+        UpdateReport {
+            reinitialised,
+            ess: self.effective_sample_size(),
+        }
+    }
+
+    fn update_detection(
+        &mut self,
+        sensor: &SensorModel,
+        uav_pos: DVec2,
+        z: DVec2,
+        rng: &mut Pcg64,
+    ) -> Option<Reinitialisation> {
+        let r2 = sensor.fov_radius_m * sensor.fov_radius_m;
+        let sigma = sensor.noise_std_m;
+        let gate2 = (self.config.gate_sigmas * sigma).powi(2);
+        // Best (smallest) squared miss distance among particles that could have produced
+        // the detection.
+        let mut best = f64::INFINITY;
+        for (&p, &w) in self.pos.iter().zip(&self.weights) {
+            if w > 0.0 && (p - uav_pos).length_squared() <= r2 {
+                best = best.min((z - p).length_squared());
+            }
+        }
+        if !z.is_finite() || best.is_nan() || best > gate2 {
+            let mean_vel = self.estimate().mean_vel;
+            let center = if z.is_finite() {
+                z
+            } else {
+                self.estimate().mean
+            };
+            self.redraw(center, sigma, mean_vel, rng);
+            return Some(Reinitialisation::AroundMeasurement);
+        }
+        let inv_two_var = 0.5 / (sigma * sigma);
+        for (p, w) in self.pos.iter().zip(self.weights.iter_mut()) {
+            if (*p - uav_pos).length_squared() <= r2 {
+                let d2 = (z - *p).length_squared();
+                *w *= (-(d2 - best) * inv_two_var).exp();
+            } else {
+                *w = 0.0;
+            }
+        }
+        // The best particle keeps its positive weight, so the total is positive.
+        self.normalise();
+        None
+    }
+
+    fn apply_miss(&mut self, sensor: &SensorModel, uav_pos: DVec2) -> f64 {
+        let r2 = sensor.fov_radius_m * sensor.fov_radius_m;
+        let keep = 1.0 - sensor.detection_probability;
+        let mut total = 0.0;
+        for (p, w) in self.pos.iter().zip(self.weights.iter_mut()) {
+            if (*p - uav_pos).length_squared() <= r2 {
+                *w *= keep;
+            }
+            total += *w;
+        }
+        total
+    }
+
+    fn update_miss(
+        &mut self,
+        sensor: &SensorModel,
+        uav_pos: DVec2,
+        rng: &mut Pcg64,
+    ) -> Option<Reinitialisation> {
+        let before = self.estimate();
+        let total = self.apply_miss(sensor, uav_pos);
+        if total > 0.0 && total.is_finite() {
+            self.normalise();
+            return None;
+        }
+        let std = before.spread_m + sensor.fov_radius_m;
+        self.redraw(before.mean, std, before.mean_vel, rng);
+        let total = self.apply_miss(sensor, uav_pos);
+        if total > 0.0 && total.is_finite() {
+            self.normalise();
+            Some(Reinitialisation::Widened)
+        } else {
+            let n = self.pos.len() as f64;
+            self.weights.fill(1.0 / n);
+            Some(Reinitialisation::UniformWeights)
+        }
+    }
+
+    /// Divides the weights by their sum (equal weights if the sum is not positive/finite).
+    fn normalise(&mut self) {
+        let total: f64 = self.weights.iter().sum();
+        if total > 0.0 && total.is_finite() {
+            let inv = 1.0 / total;
+            self.weights.iter_mut().for_each(|w| *w *= inv);
+        } else {
+            let n = self.weights.len() as f64;
+            self.weights.fill(1.0 / n);
+        }
+    }
+
+    /// Systematic resampling (see [`crate::resample::systematic_resample`]): `N` particles
+    /// drawn in proportion to the weights, then equal weights.
+    pub fn resample(&mut self, rng: &mut Pcg64) {
+        let n = self.pos.len();
+        let mut idx = std::mem::take(&mut self.scratch_idx);
+        systematic_resample_into(&self.weights, n, rng, &mut idx);
+        fn gather<T: Copy>(v: &mut Vec<T>, idx: &[usize]) {
+            let out: Vec<T> = idx.iter().map(|&i| v[i]).collect();
+            *v = out;
+        }
+        gather(&mut self.pos, &idx);
+        match &mut self.kind {
+            Kind::Free { vel, .. } => gather(vel, &idx),
+            Kind::Road {
+                lanes,
+                base_speed,
+                speed,
+                ..
+            } => {
+                gather(lanes, &idx);
+                gather(base_speed, &idx);
+                gather(speed, &idx);
+            }
+        }
+        self.weights.fill(1.0 / n as f64);
+        self.scratch_idx = idx;
+    }
+
+    /// Resamples when the effective sample size is below `resample_threshold * N`; returns
+    /// whether it did.
+    pub fn resample_if_needed(&mut self, rng: &mut Pcg64) -> bool {
+        let n = self.pos.len() as f64;
+        if self.effective_sample_size() < self.config.resample_threshold * n {
+            self.resample(rng);
+            true
+        } else {
+            false
+        }
+    }
+
+    /// Weighted mean position and velocity, spread (weighted RMS distance from the mean)
+    /// and effective sample size.
+    pub fn estimate(&self) -> Estimate {
+        let mut mean = DVec2::ZERO;
+        for (&p, &w) in self.pos.iter().zip(&self.weights) {
+            mean += w * p;
+        }
+        let mut var = 0.0;
+        for (&p, &w) in self.pos.iter().zip(&self.weights) {
+            var += w * (p - mean).length_squared();
+        }
+        let mut mean_vel = DVec2::ZERO;
+        match &self.kind {
+            Kind::Free { vel, .. } => {
+                for (&v, &w) in vel.iter().zip(&self.weights) {
+                    mean_vel += w * v;
+                }
+            }
+            Kind::Road {
+                network,
+                lanes,
+                speed,
+                ..
+            } => {
+                for ((lane, &s), &w) in lanes.iter().zip(speed).zip(&self.weights) {
+                    mean_vel += (w * s) * network.direction(lane);
+                }
+            }
+        }
+        Estimate {
+            mean,
+            mean_vel,
+            spread_m: var.max(0.0).sqrt(),
+            ess: self.effective_sample_size(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_abs_diff_eq;
+    use rand::SeedableRng;
+
+    fn prior() -> TargetPrior {
+        TargetPrior {
+            pos: DVec2::new(0.0, 0.0),
+            pos_std_m: 20.0,
+            vel: DVec2::new(3.0, 0.0),
+            vel_std_m_s: 0.5,
+        }
+    }
+
+    fn free(n: usize, seed: u64) -> (ParticlePredictor, Pcg64) {
+        let mut rng = Pcg64::seed_from_u64(seed);
+        let config = PredictorConfig {
+            particle_count: n,
+            ..PredictorConfig::default()
+        };
+        let pf = ParticlePredictor::free_space(
+            FreeSpaceMotion::new(0.1, 12.0).unwrap(),
+            &prior(),
+            &config,
+            &mut rng,
+        )
+        .unwrap();
+        (pf, rng)
+    }
+
+    #[test]
+    fn prior_draw_matches_the_prior() {
+        let (pf, _) = free(20_000, 1);
+        let est = pf.estimate();
+        assert_abs_diff_eq!(est.mean.x, 0.0, epsilon = 4.0 * 20.0 / 20_000f64.sqrt());
+        // Spread of a 2-D isotropic normal: sqrt(2) sigma.
+        assert_abs_diff_eq!(est.spread_m, 20.0 * 2f64.sqrt(), epsilon = 0.5);
+        assert_abs_diff_eq!(est.mean_vel.x, 3.0, epsilon = 0.05);
+        assert_abs_diff_eq!(est.ess, 20_000.0, epsilon = 1e-6);
+        assert_abs_diff_eq!(pf.weights().iter().sum::<f64>(), 1.0, epsilon = 1e-9);
+    }
+
+    #[test]
+    fn detection_concentrates_the_cloud() {
+        let (mut pf, mut rng) = free(5000, 2);
+        let sensor = SensorModel::new(100.0, 1.0, 2.0).unwrap();
+        let z = DVec2::new(10.0, -5.0);
+        let report = pf.update(&sensor, DVec2::ZERO, &Observation::Detection(z), &mut rng);
+        assert_eq!(report.reinitialised, None);
+        let est = pf.estimate();
+        assert!((est.mean - z).length() < 1.0, "{:?}", est.mean);
+        assert!(est.spread_m < 4.0);
+        assert_abs_diff_eq!(pf.weights().iter().sum::<f64>(), 1.0, epsilon = 1e-9);
+    }
+
+    #[test]
+    fn far_detection_reinitialises_at_the_measurement() {
+        let (mut pf, mut rng) = free(1000, 3);
+        let sensor = SensorModel::new(100.0, 1.0, 2.0).unwrap();
+        let z = DVec2::new(500.0, 500.0);
+        let report = pf.update(
+            &sensor,
+            DVec2::new(480.0, 480.0),
+            &Observation::Detection(z),
+            &mut rng,
+        );
+        assert_eq!(
+            report.reinitialised,
+            Some(Reinitialisation::AroundMeasurement)
+        );
+        let est = pf.estimate();
+        assert!((est.mean - z).length() < 1.0);
+        assert_abs_diff_eq!(est.ess, 1000.0, epsilon = 1e-6);
+    }
+
+    #[test]
+    fn miss_with_everything_in_view_widens() {
+        let (mut pf, mut rng) = free(1000, 4);
+        let sensor = SensorModel::new(1000.0, 1.0, 2.0).unwrap();
+        let report = pf.update(&sensor, DVec2::ZERO, &Observation::Miss, &mut rng);
+        // The redraw has std ~ 1028 m per axis: many particles land outside 1000 m.
+        assert_eq!(report.reinitialised, Some(Reinitialisation::Widened));
+        let inside: f64 = pf
+            .positions()
+            .iter()
+            .zip(pf.weights())
+            .filter(|(p, _)| p.length() <= 1000.0)
+            .map(|(_, &w)| w)
+            .sum();
+        assert_eq!(inside, 0.0);
+        assert_abs_diff_eq!(pf.weights().iter().sum::<f64>(), 1.0, epsilon = 1e-9);
+    }
+
+    #[test]
+    fn resampling_equalises_weights_and_keeps_the_mean() {
+        let (mut pf, mut rng) = free(20_000, 5);
+        let sensor = SensorModel::new(100.0, 1.0, 10.0).unwrap();
+        pf.update(
+            &sensor,
+            DVec2::ZERO,
+            &Observation::Detection(DVec2::new(5.0, 0.0)),
+            &mut rng,
+        );
+        let before = pf.estimate();
+        assert!(pf.resample_if_needed(&mut rng));
+        let after = pf.estimate();
+        assert_abs_diff_eq!(after.ess, 20_000.0, epsilon = 1e-6);
+        assert_abs_diff_eq!(after.mean.x, before.mean.x, epsilon = 0.2);
+        assert_abs_diff_eq!(after.mean.y, before.mean.y, epsilon = 0.2);
+        assert_abs_diff_eq!(after.spread_m, before.spread_m, epsilon = 0.2);
+        assert!(!pf.resample_if_needed(&mut rng));
+    }
+
+    #[test]
+    fn bad_dt_is_a_no_op() {
+        let (mut pf, mut rng) = free(10, 6);
+        let before = pf.positions().to_vec();
+        pf.predict(f64::NAN, &mut rng);
+        pf.predict(-1.0, &mut rng);
+        assert_eq!(pf.positions(), &before[..]);
+    }
+
+    #[test]
+    fn rejects_bad_configuration() {
+        let mut rng = Pcg64::seed_from_u64(0);
+        let m = FreeSpaceMotion::new(0.1, 12.0).unwrap();
+        let zero = PredictorConfig {
+            particle_count: 0,
+            ..PredictorConfig::default()
+        };
+        assert_eq!(
+            ParticlePredictor::free_space(m, &prior(), &zero, &mut rng).unwrap_err(),
+            PredictError::NoParticles
+        );
+        let bad_prior = TargetPrior {
+            pos_std_m: -1.0,
+            ..prior()
+        };
+        assert!(
+            ParticlePredictor::free_space(m, &bad_prior, &PredictorConfig::default(), &mut rng)
+                .is_err()
+        );
+        let bad_threshold = PredictorConfig {
+            resample_threshold: 1.5,
+            ..PredictorConfig::default()
+        };
+        assert!(ParticlePredictor::free_space(m, &prior(), &bad_threshold, &mut rng).is_err());
+    }
+}
