@@ -27,6 +27,15 @@
 //! `dt`. This is the model behind Prop. 3 ([`prop3`] derives both formulas and notes where
 //! the paper is wrong).
 //!
+//! # Where the paper is wrong or loose
+//! - Eq. 6 as printed gives the direction from the tangent point to the UAV (and only
+//!   modulo pi); [`Tvfg`] flies the opposite, `atan2(y_o - y_u, x_o - x_u)`.
+//! - Prop. 3(ii) is correct, but its real cube roots cannot be evaluated for realistic
+//!   orbits (negative discriminant); [`asb_lvfg`] uses the trigonometric form.
+//! - Prop. 3(i) is not an upper bound for the paper's T+LVFG: the sampled orbit is a
+//!   two-cycle set by the approach phase, and its bias is *at least* the formula
+//!   ([`prop3`]); [`TangentAim::ChordMidpoint`] attains it from every start.
+//!
 //! # Example
 //! Fly LVFG and T+LVFG around a stationary target and compare the measured steady-state
 //! bias with Prop. 3:

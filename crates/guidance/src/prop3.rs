@@ -4,7 +4,10 @@
 //! # The sampled model behind Prop. 3
 //! With the heading-then-move step ([`crate::UavState::step`]) a UAV following a field
 //! moves, per sample, along a chord of length `L = V * dt` in the field direction taken
-//! at the start of the chord.
+//! at the start of the chord. Both formulas assume the turn-rate limit does not bind in
+//! the steady state: the heading turns by `2 asin(L / (2 r))` per sample on an orbit of
+//! radius `r`, which must not exceed `w_lim dt` (true on the whole grid of issue 2:
+//! at most 38.7 deg against 60 deg at R = 30 m, dt = 2 s).
 //!
 //! * **LVFG (ii).** A chord of length `L` starting and ending at radius `r` makes the
 //!   angle `asin(L / (2 r))` inward with the tangent. LVFG's field (eq. 3-4) points

@@ -64,6 +64,9 @@ pub struct GuidanceCommand {
 
 /// A guidance law: a field of desired relative-velocity directions around the target
 /// and the heading command that follows it.
+///
+/// Implemented by [`crate::Lvfg`], [`crate::Tvfg`] and [`crate::TPlusLvfg`], and for `&L`
+/// and `Box<L>` (also `Box<dyn GuidanceLaw>`) so generic code takes trait objects.
 pub trait GuidanceLaw: Send + Sync {
     /// Desired direction of the relative velocity at `rel_pos` (UAV minus target): a unit
     /// vector, or zero where the law defines no direction. This is what the vector-field
@@ -75,4 +78,28 @@ pub trait GuidanceLaw: Send + Sync {
 
     /// Standoff radius `R_t` (m).
     fn radius_m(&self) -> f64;
+}
+
+impl<L: GuidanceLaw + ?Sized> GuidanceLaw for &L {
+    fn field(&self, rel_pos: DVec2) -> DVec2 {
+        (**self).field(rel_pos)
+    }
+    fn command(&self, input: &GuidanceInput) -> GuidanceCommand {
+        (**self).command(input)
+    }
+    fn radius_m(&self) -> f64 {
+        (**self).radius_m()
+    }
+}
+
+impl<L: GuidanceLaw + ?Sized> GuidanceLaw for Box<L> {
+    fn field(&self, rel_pos: DVec2) -> DVec2 {
+        (**self).field(rel_pos)
+    }
+    fn command(&self, input: &GuidanceInput) -> GuidanceCommand {
+        (**self).command(input)
+    }
+    fn radius_m(&self) -> f64 {
+        (**self).radius_m()
+    }
 }

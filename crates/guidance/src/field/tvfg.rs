@@ -24,8 +24,9 @@ pub enum TangentAim {
     /// sample), turn slightly outward so that the next sample lands on the circle of
     /// radius `sqrt(R^2 + L^2/4)`, on the orbit side. From there every chord is tangent
     /// to the standoff circle at its midpoint, the symmetric polygon of Prop. 3(i), so
-    /// the ASB is exactly [`crate::asb_bound_tlvfg`] whatever the approach. The path
-    /// never enters the standoff circle; farther out it is the paper's TVFG.
+    /// the ASB is exactly [`crate::asb_bound_tlvfg`] whatever the approach. The
+    /// corrected chord stays outside the standoff circle (it is turned outward of the
+    /// tangent line); farther out, and for `d <= L/2`, this is the paper's TVFG.
     ChordMidpoint,
 }
 
