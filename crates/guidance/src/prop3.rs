@@ -5,9 +5,11 @@
 //! With the heading-then-move step ([`crate::UavState::step`]) a UAV following a field
 //! moves, per sample, along a chord of length `L = V * dt` in the field direction taken
 //! at the start of the chord. Both formulas assume the turn-rate limit does not bind in
-//! the steady state: the heading turns by `2 asin(L / (2 r))` per sample on an orbit of
-//! radius `r`, which must not exceed `w_lim dt` (true on the whole grid of issue 2:
-//! at most 38.7 deg against 60 deg at R = 30 m, dt = 2 s).
+//! the steady state: the heading turns by `2 asin(L / (2 r))` per sample on the LVFG
+//! orbit of radius `r` and by `2 atan(L / (2 R))` on the T+LVFG polygon, and neither may
+//! exceed `w_lim dt`. The T+LVFG condition holds whenever [`orbit_feasible`] does
+//! (`2 atan(L / 2R) < L / R <= w_lim dt`); on the grid of issue 2 the largest turns are
+//! 38.7 deg (LVFG) and 50 deg (T+LVFG) per sample against 60 deg, at R = 30 m, dt = 2 s.
 //!
 //! * **LVFG (ii).** A chord of length `L` starting and ending at radius `r` makes the
 //!   angle `asin(L / (2 r))` inward with the tangent. LVFG's field (eq. 3-4) points
@@ -29,7 +31,8 @@
 //!   is `L - d` ahead: the sampled orbit is a two-cycle of tangent distances `d, L - d`
 //!   whose phase `d` comes from the approach, with mean bias
 //!   `(sqrt(R^2 + d^2) + sqrt(R^2 + (L - d)^2)) / 2 - R >= sqrt(R^2 + L^2/4) - R`
-//!   (the turn-rate limit damps the large-`d` cycles). So, unlike the paper's
+//!   (cycles whose turn `2 atan(max(d, L - d) / R)` exceeds `w_lim dt` cannot persist, so
+//!   the turn limit trims the upper end; `(sqrt(R^2 + L^2) - R) / 2` bounds it). So, unlike the paper's
 //!   "bounded by", [`asb_bound_tlvfg`] is the *smallest* steady-state ASB of the paper's
 //!   T+LVFG, reached only for a symmetric phase. See [`crate::TangentAim`] for the
 //!   sample-aware aim that always reaches it.
@@ -37,11 +40,12 @@
 use crate::UavLimits;
 use crate::uav::non_negative;
 
-/// Inputs of Prop. 3 made safe: NaN and negatives count as 0.
+/// Inputs of Prop. 3 made safe: NaN and negatives count as 0, and so does
+/// `L = V dt` when one factor is 0 and the other infinite.
 fn sanitize(radius_m: f64, speed_m_s: f64, dt_s: f64) -> (f64, f64) {
     let r = non_negative(radius_m);
     let l = non_negative(speed_m_s) * non_negative(dt_s);
-    (r, if l.is_nan() { f64::INFINITY } else { l })
+    (r, if l.is_nan() { 0.0 } else { l })
 }
 
 /// Prop. 3(i): `sqrt(R^2 + V^2 dt^2 / 4) - R`, the T+LVFG average steady-state bias when
