@@ -51,8 +51,11 @@ pub struct HeadingSolution {
 ///
 /// Edges: a zero or non-finite `course_dir` gives `fallback_heading_rad` (wrapped, or 0
 /// if not finite) and `feasible = true` (nothing is asked); a non-finite `drift_vel`
-/// counts as zero; a NaN or negative speed counts as 0, in which case the heading is the
-/// fallback and feasible means the drift alone carries the UAV along the course.
+/// counts as zero; a NaN or negative speed counts as 0 and `+inf` as `f64::MAX`. At zero
+/// speed the heading is the fallback and feasible means the drift alone carries the UAV
+/// along the course (with no drift either it is infeasible). The computation is scaled
+/// by the largest speed involved, so huge values neither overflow nor give NaN
+/// (`rel_vel` may be infinite only if the true value exceeds `f64::MAX`).
 ///
 /// ```
 /// use glam::DVec2;
@@ -86,7 +89,13 @@ pub fn solve_heading(
     let fallback = wrap_angle(fallback_heading_rad);
     let fallback_vel = speed * heading_vec(fallback) + drift;
     let u = if course_dir.is_finite() {
-        course_dir.normalize_or_zero()
+        // Pre-scale so that huge and subnormal directions normalise too.
+        let m = course_dir.x.abs().max(course_dir.y.abs());
+        if m > 0.0 {
+            (course_dir / m).normalize_or_zero()
+        } else {
+            DVec2::ZERO
+        }
     } else {
         DVec2::ZERO
     };
@@ -97,44 +106,52 @@ pub fn solve_heading(
             feasible: true,
         };
     }
-    let u_perp = u.perp();
-    let c_par = drift.dot(u);
-    let c_perp = drift.dot(u_perp);
-    if c_perp.abs() <= speed {
-        let s = c_par + (speed * speed - c_perp * c_perp).max(0.0).sqrt();
-        if s > 0.0 {
-            if speed == 0.0 {
-                return HeadingSolution {
-                    heading_rad: fallback,
-                    rel_vel: fallback_vel,
-                    feasible: true,
-                };
-            }
-            let air = s * u - drift;
+    // Work in units of the largest speed involved so nothing overflows.
+    let scale = speed.max(drift.x.abs()).max(drift.y.abs());
+    if scale == 0.0 {
+        // No air speed and no drift: the UAV cannot move at all.
+        return HeadingSolution {
+            heading_rad: fallback,
+            rel_vel: DVec2::ZERO,
+            feasible: false,
+        };
+    }
+    let v = speed / scale; // in [0, 1]
+    let c = drift / scale; // components in [-1, 1]
+    let c_par = c.dot(u);
+    let c_perp = c.dot(u.perp());
+    if c_perp.abs() <= v {
+        let along = c_par + ((v - c_perp.abs()) * (v + c_perp.abs())).sqrt();
+        if along > 0.0 {
+            let heading_rad = if v == 0.0 {
+                fallback // the drift alone carries the UAV along the course
+            } else {
+                angle_of(along * u - c)
+            };
             return HeadingSolution {
-                heading_rad: angle_of(air),
-                rel_vel: s * u,
+                heading_rad,
+                rel_vel: scale * (along * u),
                 feasible: true,
             };
         }
     }
     // Infeasible: here |drift| >= speed (if |drift| < speed the branch above succeeds).
-    let drift_len = drift.length();
-    if speed == 0.0 || drift_len == 0.0 || !drift_len.is_finite() {
+    if v == 0.0 {
         return HeadingSolution {
             heading_rad: fallback,
             rel_vel: fallback_vel,
             feasible: false,
         };
     }
-    let axis = drift / drift_len;
+    let c_len = c.length();
+    let axis = c / c_len;
     let side = if axis.perp_dot(u) < 0.0 { -1.0 } else { 1.0 };
-    let half = (speed / drift_len).min(1.0).asin();
+    let half = (v / c_len).min(1.0).asin();
     let edge = DVec2::from_angle(side * half).rotate(axis);
     let air_dir = side * edge.perp();
     HeadingSolution {
         heading_rad: angle_of(air_dir),
-        rel_vel: speed * air_dir + drift,
+        rel_vel: scale * (v * air_dir + c),
         feasible: false,
     }
 }
@@ -253,5 +270,39 @@ mod tests {
         let sol = solve_heading(DVec2::ZERO, DVec2::ZERO, 10.0, 0.7);
         assert!(sol.feasible);
         assert_abs_diff_eq!(sol.heading_rad, 0.7, epsilon = 1e-15);
+        let still = solve_heading(DVec2::X, DVec2::ZERO, 0.0, 0.7);
+        assert!(!still.feasible);
+        assert_eq!(still.rel_vel, DVec2::ZERO);
+        let carried = solve_heading(DVec2::X, DVec2::new(3.0, 0.0), 0.0, 0.7);
+        assert!(carried.feasible);
+        assert_abs_diff_eq!(carried.rel_vel.x, 3.0, epsilon = 1e-15);
+    }
+
+    #[test]
+    fn huge_speeds_neither_overflow_nor_nan() {
+        for (v, drift) in [
+            (f64::MAX, DVec2::new(1.0, 0.0)),
+            (f64::INFINITY, DVec2::ZERO),
+            (1.0, DVec2::new(f64::MAX, -f64::MAX)),
+            (f64::MAX, DVec2::new(f64::MAX, f64::MAX)),
+        ] {
+            for course in [DVec2::X, DVec2::Y, DVec2::new(-1.0, 1.0)] {
+                let sol = solve_heading(course, drift, v, 0.0);
+                assert!(sol.heading_rad.is_finite());
+                assert!(!sol.rel_vel.is_nan(), "{v} {drift} {course}: {sol:?}");
+            }
+        }
+        let tiny = solve_heading(DVec2::new(0.0, 1e-320), DVec2::ZERO, 10.0, 0.0);
+        assert_abs_diff_eq!(
+            tiny.heading_rad,
+            std::f64::consts::FRAC_PI_2,
+            epsilon = 1e-15
+        );
+        let huge = solve_heading(DVec2::new(-1e308, 0.0), DVec2::ZERO, 10.0, 0.0);
+        assert_abs_diff_eq!(huge.heading_rad, std::f64::consts::PI, epsilon = 1e-15);
+        // Scaling keeps ordinary answers exact.
+        let sol = solve_heading(DVec2::Y, DVec2::new(6e150, 0.0), 1e151, 0.0);
+        assert!(sol.feasible);
+        assert_abs_diff_eq!(sol.rel_vel.y / 8e150, 1.0, epsilon = 1e-12);
     }
 }

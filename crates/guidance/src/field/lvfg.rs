@@ -51,19 +51,19 @@ pub(crate) fn lvfg_field(rel_pos: DVec2, radius_m: f64, direction: OrbitDirectio
     if !rel_pos.is_finite() {
         return DVec2::ZERO;
     }
-    let r = rel_pos.length();
-    let e_r = if r > 0.0 && r.is_finite() {
-        rel_pos / r
-    } else {
-        rel_pos.normalize_or_zero()
-    };
-    if e_r == DVec2::ZERO {
+    // Pre-scale so that huge and subnormal positions keep their direction.
+    let m = rel_pos.x.abs().max(rel_pos.y.abs());
+    if m == 0.0 {
         return DVec2::X;
     }
+    let unit_ish = rel_pos / m;
+    let e_r = unit_ish.normalize();
+    let r = m * unit_ish.length(); // may round to +inf: then R / r = 0, fine
     let e_t = direction.sign() * e_r.perp();
     // radial = -(r^2 - R^2) / (r^2 + R^2), tangential = 2 r R / (r^2 + R^2).
     let (radial, tangential) = if r >= radius_m {
-        let k = radius_m / r;
+        // r == R also covers r = R = +inf (R / r would be NaN).
+        let k = if r == radius_m { 1.0 } else { radius_m / r };
         let d = 1.0 + k * k;
         (-(1.0 - k * k) / d, 2.0 * k / d)
     } else {
@@ -148,6 +148,11 @@ mod tests {
         assert_eq!(law.field(DVec2::new(f64::INFINITY, 0.0)), DVec2::ZERO);
         let far = law.field(DVec2::new(1e300, 1e300));
         assert_abs_diff_eq!(far.length(), 1.0, epsilon = 1e-12);
+        let farthest = law.field(DVec2::new(f64::MAX, 0.0));
+        assert_abs_diff_eq!(farthest.x, -1.0, epsilon = 1e-12);
+        let both_infinite =
+            Lvfg::new(f64::INFINITY, OrbitDirection::Ccw).field(DVec2::splat(f64::MAX));
+        assert_abs_diff_eq!(both_infinite.length(), 1.0, epsilon = 1e-12);
         let tiny = law.field(DVec2::new(1e-310, 0.0));
         assert_abs_diff_eq!(tiny.x, 1.0, epsilon = 1e-12);
         let zero_radius = Lvfg::new(f64::NAN, OrbitDirection::Cw);
