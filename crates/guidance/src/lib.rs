@@ -84,3 +84,8 @@ pub use field::tvfg::{TangentAim, Tvfg};
 pub use field::{GuidanceCommand, GuidanceInput, GuidanceLaw, OrbitDirection};
 pub use prop3::{asb_bound_tlvfg, asb_lvfg, min_orbit_radius_m, orbit_feasible};
 pub use uav::{UavLimits, UavState};
+
+/// The README's example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
