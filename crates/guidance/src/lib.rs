@@ -1,5 +1,8 @@
-//! Vector field guidance laws for fixed-wing UAV standoff tracking: LVFG, TVFG and T+LVFG,
-//! with wind and target motion, on a sampled unicycle model.
+//! Vector field guidance (LVFG, TVFG, T+LVFG) for fixed-wing UAV standoff tracking.
+//!
+//! The three laws of the paper's section 2 fly a sampled unicycle UAV (eq. 2) onto a
+//! standoff orbit about a ground target, compensating wind and target motion (eq. 9-10);
+//! Prop. 3 gives their steady-state bias in closed form.
 //!
 //! Equation numbers are those of the T+LVFG paper (`t-plus-lvfg-guidance`, section 2).
 //! Units are SI (m, s, rad); east = x, north = y, angles counter-clockwise from east.
