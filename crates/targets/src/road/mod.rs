@@ -1,0 +1,15 @@
+//! Random motion on road networks: the graph, its loaders, and the walking target.
+//!
+//! [`RoadNetwork`] is the graph (built directly, from the TOML map format of the crate docs,
+//! or from GeoJSON with [`LocalProjection`]); [`RoadPosition`] a place and direction on it;
+//! [`RoadWalker`] the random target; [`RoadMotion`] its speed and U-turn parameters.
+
+mod geojson;
+mod network;
+mod projection;
+mod toml_map;
+mod walker;
+
+pub use network::{MAX_LANE_CHANGES_PER_ADVANCE, RoadEdge, RoadNetwork, RoadPosition};
+pub use projection::LocalProjection;
+pub use walker::{RoadMotion, RoadWalker};

@@ -1,0 +1,732 @@
+//! The road graph: nodes, straight edges, directed lanes, and motion along the lanes.
+
+use std::collections::HashSet;
+
+use glam::DVec2;
+use petgraph::unionfind::UnionFind;
+use rand::Rng;
+use rand_pcg::Pcg64;
+
+use crate::geom::closest_on_segment;
+use crate::{TargetError, validate};
+
+/// Road segments must be longer than this, m.
+pub(crate) const MIN_EDGE_LENGTH_M: f64 = 1e-6;
+
+/// At most this many lane changes happen in one [`RoadNetwork::advance`] call.
+pub const MAX_LANE_CHANGES_PER_ADVANCE: usize = 1_000_000;
+
+/// One straight road segment between two nodes, as given to [`RoadNetwork::new`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct RoadEdge {
+    /// Index of the start node.
+    pub from: usize,
+    /// Index of the end node.
+    pub to: usize,
+    /// `true`: the road is driven only from `from` to `to`.
+    pub oneway: bool,
+}
+
+/// A place on the network and a direction of travel: a directed lane (one driving direction
+/// of one edge) and the distance along it from the lane's start node, m.
+///
+/// Positions come from [`RoadNetwork::closest`] and friends and are only meaningful on the
+/// network that made them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RoadPosition {
+    lane: usize,
+    offset_m: f64,
+}
+
+impl RoadPosition {
+    /// Index of the directed lane.
+    pub fn lane(&self) -> usize {
+        self.lane
+    }
+
+    /// Distance along the lane from its start node, m.
+    pub fn offset_m(&self) -> f64 {
+        self.offset_m
+    }
+}
+
+/// Validated edge with its driving directions, before lanes are made.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct EdgeDirs {
+    pub(crate) a: usize,
+    pub(crate) b: usize,
+    /// Driven from `a` to `b`.
+    pub(crate) forward: bool,
+    /// Driven from `b` to `a`.
+    pub(crate) backward: bool,
+}
+
+#[derive(Debug, Clone)]
+struct Edge {
+    a: usize,
+    b: usize,
+    length_m: f64,
+    /// Lane `a -> b`, if driven that way.
+    forward: Option<usize>,
+    /// Lane `b -> a`, if driven that way.
+    backward: Option<usize>,
+}
+
+#[derive(Debug, Clone)]
+struct Lane {
+    edge: usize,
+    from: usize,
+    to: usize,
+    length_m: f64,
+    dir: DVec2,
+    reverse: Option<usize>,
+}
+
+/// A road network: nodes (points, m) joined by straight edges, each edge driven in one or
+/// both directions.
+///
+/// A curved road is a chain of edges through degree-2 nodes. Each driving direction of an
+/// edge is a *lane*; a one-way edge has one lane, a two-way edge two (each the other's
+/// reverse). Motion ([`RoadNetwork::advance`]) follows lanes only, so a one-way street is
+/// never driven against its direction and a target never leaves its connected component.
+///
+/// Terms used by the counts:
+/// - *intersection*: a node where three or more edges meet (a junction with a choice);
+/// - *dead end*: a node with a single edge;
+/// - *component*: a connected component of the undirected graph.
+///
+/// Build one with [`RoadNetwork::new`], [`RoadNetwork::from_toml_str`] or
+/// [`RoadNetwork::from_geojson_str`].
+#[derive(Debug, Clone)]
+pub struct RoadNetwork {
+    nodes: Vec<DVec2>,
+    names: Vec<Option<String>>,
+    edges: Vec<Edge>,
+    lanes: Vec<Lane>,
+    out_lanes: Vec<Vec<usize>>,
+    degree: Vec<usize>,
+    component: Vec<usize>,
+    component_count: usize,
+    reference: Option<(f64, f64)>,
+}
+
+impl RoadNetwork {
+    /// A network from node positions (m) and edges between them (indices into `nodes`).
+    ///
+    /// # Errors
+    /// [`TargetError::NoEdges`] for an empty edge list; [`TargetError::NonFinitePoint`] for
+    /// a non-finite node; [`TargetError::UnknownNode`] for an edge index out of range;
+    /// [`TargetError::ZeroLengthEdge`] for an edge of length <= 1e-6 m (including
+    /// `from == to`); [`TargetError::DuplicateEdge`] for the same pair of nodes twice;
+    /// [`TargetError::UnusedNode`] for a node without an edge.
+    ///
+    /// ```
+    /// use glam::DVec2;
+    /// use standoff_targets::{RoadEdge, RoadNetwork};
+    ///
+    /// let nodes = vec![DVec2::ZERO, DVec2::new(100.0, 0.0), DVec2::new(100.0, 100.0)];
+    /// let edges = [
+    ///     RoadEdge { from: 0, to: 1, oneway: false },
+    ///     RoadEdge { from: 1, to: 2, oneway: true },
+    /// ];
+    /// let net = RoadNetwork::new(nodes, &edges)?;
+    /// assert_eq!((net.node_count(), net.edge_count(), net.lane_count()), (3, 2, 3));
+    /// # Ok::<(), standoff_targets::TargetError>(())
+    /// ```
+    pub fn new(nodes: Vec<DVec2>, edges: &[RoadEdge]) -> Result<Self, TargetError> {
+        let names = (0..nodes.len()).map(|i| Some(i.to_string())).collect();
+        let dirs = edges
+            .iter()
+            .map(|e| EdgeDirs {
+                a: e.from,
+                b: e.to,
+                forward: true,
+                backward: !e.oneway,
+            })
+            .collect();
+        Self::checked(nodes, names, dirs, None)
+    }
+
+    /// Validates and assembles. `names[i]` is how node `i` is named in error messages (and
+    /// found by [`RoadNetwork::node_by_name`]).
+    pub(crate) fn checked(
+        nodes: Vec<DVec2>,
+        names: Vec<Option<String>>,
+        edges: Vec<EdgeDirs>,
+        reference: Option<(f64, f64)>,
+    ) -> Result<Self, TargetError> {
+        let name = |i: usize| -> String {
+            match names.get(i).and_then(|n| n.as_deref()) {
+                Some(n) => n.to_string(),
+                None => format!("#{i}"),
+            }
+        };
+        if edges.is_empty() {
+            return Err(TargetError::NoEdges);
+        }
+        for (i, &p) in nodes.iter().enumerate() {
+            validate::point(|| format!("node {}", name(i)), p)?;
+        }
+        let mut used = vec![false; nodes.len()];
+        let mut seen = HashSet::new();
+        for (k, e) in edges.iter().enumerate() {
+            for n in [e.a, e.b] {
+                if n >= nodes.len() {
+                    return Err(TargetError::UnknownNode {
+                        edge: k,
+                        node: n.to_string(),
+                    });
+                }
+                used[n] = true;
+            }
+            let (pa, pb) = (nodes[e.a], nodes[e.b]);
+            let length_m = pa.distance(pb);
+            if e.a == e.b || length_m.is_nan() || length_m <= MIN_EDGE_LENGTH_M {
+                return Err(TargetError::ZeroLengthEdge {
+                    edge: k,
+                    ax: pa.x,
+                    ay: pa.y,
+                    bx: pb.x,
+                    by: pb.y,
+                    length_m,
+                });
+            }
+            if !seen.insert((e.a.min(e.b), e.a.max(e.b))) {
+                return Err(TargetError::DuplicateEdge {
+                    edge: k,
+                    a: name(e.a),
+                    b: name(e.b),
+                });
+            }
+        }
+        if let Some(i) = used.iter().position(|u| !u) {
+            return Err(TargetError::UnusedNode { id: name(i) });
+        }
+        Ok(Self::assemble(nodes, names, &edges, reference))
+    }
+
+    /// Builds lanes, adjacency and components from validated parts.
+    fn assemble(
+        nodes: Vec<DVec2>,
+        names: Vec<Option<String>>,
+        dirs: &[EdgeDirs],
+        reference: Option<(f64, f64)>,
+    ) -> Self {
+        let mut edges = Vec::with_capacity(dirs.len());
+        let mut lanes = Vec::with_capacity(2 * dirs.len());
+        let mut out_lanes = vec![Vec::new(); nodes.len()];
+        let mut degree = vec![0; nodes.len()];
+        let mut uf = UnionFind::<usize>::new(nodes.len());
+        for (k, d) in dirs.iter().enumerate() {
+            let (pa, pb) = (nodes[d.a], nodes[d.b]);
+            let length_m = pa.distance(pb);
+            let dir = (pb - pa) / length_m;
+            let mut lane = |from: usize, to: usize, dir: DVec2| {
+                lanes.push(Lane {
+                    edge: k,
+                    from,
+                    to,
+                    length_m,
+                    dir,
+                    reverse: None,
+                });
+                out_lanes[from].push(lanes.len() - 1);
+                lanes.len() - 1
+            };
+            let forward = d.forward.then(|| lane(d.a, d.b, dir));
+            let backward = d.backward.then(|| lane(d.b, d.a, -dir));
+            if let (Some(f), Some(b)) = (forward, backward) {
+                lanes[f].reverse = Some(b);
+                lanes[b].reverse = Some(f);
+            }
+            edges.push(Edge {
+                a: d.a,
+                b: d.b,
+                length_m,
+                forward,
+                backward,
+            });
+            degree[d.a] += 1;
+            degree[d.b] += 1;
+            uf.union(d.a, d.b);
+        }
+        let labels = uf.into_labeling();
+        let mut renumber = std::collections::HashMap::new();
+        let component: Vec<usize> = labels
+            .iter()
+            .map(|l| {
+                let next = renumber.len();
+                *renumber.entry(*l).or_insert(next)
+            })
+            .collect();
+        let component_count = renumber.len();
+        Self {
+            nodes,
+            names,
+            edges,
+            lanes,
+            out_lanes,
+            degree,
+            component,
+            component_count,
+            reference,
+        }
+    }
+
+    /// Number of nodes (every polyline vertex is a node).
+    pub fn node_count(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Number of edges (straight road segments).
+    pub fn edge_count(&self) -> usize {
+        self.edges.len()
+    }
+
+    /// Number of directed lanes: two per two-way edge, one per one-way edge.
+    pub fn lane_count(&self) -> usize {
+        self.lanes.len()
+    }
+
+    /// Number of intersections: nodes where three or more edges meet.
+    pub fn intersection_count(&self) -> usize {
+        self.degree.iter().filter(|&&d| d >= 3).count()
+    }
+
+    /// Number of dead ends: nodes with a single edge.
+    pub fn dead_end_count(&self) -> usize {
+        self.degree.iter().filter(|&&d| d == 1).count()
+    }
+
+    /// Number of connected components (ignoring driving directions).
+    pub fn component_count(&self) -> usize {
+        self.component_count
+    }
+
+    /// Number of one-way edges.
+    pub fn oneway_count(&self) -> usize {
+        self.edges
+            .iter()
+            .filter(|e| e.forward.is_none() || e.backward.is_none())
+            .count()
+    }
+
+    /// Total length of all edges, m.
+    pub fn total_length_m(&self) -> f64 {
+        self.edges.iter().map(|e| e.length_m).sum()
+    }
+
+    /// The node positions, m.
+    pub fn nodes(&self) -> &[DVec2] {
+        &self.nodes
+    }
+
+    /// Number of edges at node `node` (0 for an index out of range).
+    pub fn node_degree(&self, node: usize) -> usize {
+        self.degree.get(node).copied().unwrap_or(0)
+    }
+
+    /// Index of the node named `name`: the TOML id (integers as decimal text) or, for
+    /// [`RoadNetwork::new`], the index as text. GeoJSON nodes have no names.
+    pub fn node_by_name(&self, name: &str) -> Option<usize> {
+        self.names.iter().position(|n| n.as_deref() == Some(name))
+    }
+
+    /// Component index (in `0..component_count()`) of node `node`, `None` out of range.
+    pub fn node_component(&self, node: usize) -> Option<usize> {
+        self.component.get(node).copied()
+    }
+
+    /// Edge `edge` as `RoadEdge` (for a one-way edge, `from -> to` is its driving
+    /// direction), `None` out of range.
+    pub fn edge(&self, edge: usize) -> Option<RoadEdge> {
+        let e = self.edges.get(edge)?;
+        Some(match (e.forward, e.backward) {
+            (None, Some(_)) => RoadEdge {
+                from: e.b,
+                to: e.a,
+                oneway: true,
+            },
+            (f, b) => RoadEdge {
+                from: e.a,
+                to: e.b,
+                oneway: f.is_none() || b.is_none(),
+            },
+        })
+    }
+
+    /// Length of edge `edge`, m (0 out of range).
+    pub fn edge_length_m(&self, edge: usize) -> f64 {
+        self.edges.get(edge).map_or(0.0, |e| e.length_m)
+    }
+
+    /// Every edge as its two end points, in edge order (for plotting).
+    pub fn segments(&self) -> impl Iterator<Item = (DVec2, DVec2)> + '_ {
+        self.edges
+            .iter()
+            .map(|e| (self.nodes[e.a], self.nodes[e.b]))
+    }
+
+    /// The geographic reference (lon, lat in degrees) that local metres are measured from,
+    /// for networks loaded from GeoJSON; `None` otherwise.
+    pub fn reference(&self) -> Option<(f64, f64)> {
+        self.reference
+    }
+
+    /// The lane a position is on, falling back to lane 0 for a foreign position.
+    fn lane_of(&self, pos: &RoadPosition) -> &Lane {
+        self.lanes.get(pos.lane).unwrap_or(&self.lanes[0])
+    }
+
+    /// Offset clamped onto the lane (NaN becomes 0).
+    fn clamped_offset(lane: &Lane, offset_m: f64) -> f64 {
+        if offset_m.is_nan() {
+            0.0
+        } else {
+            offset_m.clamp(0.0, lane.length_m)
+        }
+    }
+
+    /// The point of `pos`, m. A position from another network (lane out of range) is read
+    /// on lane 0, and an offset outside the lane is clamped onto it: the result is always a
+    /// point of this network.
+    pub fn point(&self, pos: &RoadPosition) -> DVec2 {
+        let lane = self.lane_of(pos);
+        let s = Self::clamped_offset(lane, pos.offset_m) / lane.length_m;
+        self.nodes[lane.from].lerp(self.nodes[lane.to], s)
+    }
+
+    /// Unit driving direction at `pos` (the lane's direction).
+    pub fn direction(&self, pos: &RoadPosition) -> DVec2 {
+        self.lane_of(pos).dir
+    }
+
+    /// Index of the edge `pos` lies on.
+    pub fn edge_of(&self, pos: &RoadPosition) -> usize {
+        self.lane_of(pos).edge
+    }
+
+    /// Start and end node of the lane of `pos`, in driving order.
+    pub fn lane_nodes(&self, pos: &RoadPosition) -> (usize, usize) {
+        let lane = self.lane_of(pos);
+        (lane.from, lane.to)
+    }
+
+    /// Component index of the road `pos` lies on.
+    pub fn component_of(&self, pos: &RoadPosition) -> usize {
+        self.component[self.lane_of(pos).from]
+    }
+
+    /// The same point driven the other way, `None` on a one-way edge.
+    pub fn reverse(&self, pos: &RoadPosition) -> Option<RoadPosition> {
+        let lane = self.lane_of(pos);
+        let rev = lane.reverse?;
+        Some(RoadPosition {
+            lane: rev,
+            offset_m: lane.length_m - Self::clamped_offset(lane, pos.offset_m),
+        })
+    }
+
+    /// Whether the target at `pos` is stuck: at the end of a one-way lane whose end node has
+    /// no other lane out (a one-way dead end, e.g. a one-way street cut by the map border).
+    pub fn is_stuck(&self, pos: &RoadPosition) -> bool {
+        let lane = self.lane_of(pos);
+        pos.offset_m >= lane.length_m
+            && lane.reverse.is_none()
+            && self.out_lanes[lane.to].is_empty()
+    }
+
+    /// The position on the network closest to `p`. On a two-way edge the lane is the one
+    /// from the edge's first node to its second (see [`RoadNetwork::reverse`] for the other,
+    /// or [`RoadNetwork::closest_towards`]). Ties go to the lowest edge index; a non-finite
+    /// `p` gives the start of lane 0.
+    ///
+    /// ```
+    /// use glam::DVec2;
+    /// use standoff_targets::{RoadEdge, RoadNetwork};
+    ///
+    /// let net = RoadNetwork::new(
+    ///     vec![DVec2::ZERO, DVec2::new(100.0, 0.0)],
+    ///     &[RoadEdge { from: 0, to: 1, oneway: false }],
+    /// )?;
+    /// let pos = net.closest(DVec2::new(30.0, 8.0));
+    /// assert_eq!(net.point(&pos), DVec2::new(30.0, 0.0));
+    /// assert_eq!(net.direction(&pos), DVec2::X);
+    /// # Ok::<(), standoff_targets::TargetError>(())
+    /// ```
+    pub fn closest(&self, p: DVec2) -> RoadPosition {
+        self.closest_towards(p, DVec2::ZERO)
+    }
+
+    /// Like [`RoadNetwork::closest`], but on a two-way edge takes the lane whose direction
+    /// is closer to `dir` (a zero or non-finite `dir` keeps the default lane).
+    pub fn closest_towards(&self, p: DVec2, dir: DVec2) -> RoadPosition {
+        if !p.is_finite() {
+            return RoadPosition {
+                lane: 0,
+                offset_m: 0.0,
+            };
+        }
+        let mut best = (f64::INFINITY, 0, 0.0);
+        for (k, e) in self.edges.iter().enumerate() {
+            let (s, d2) = closest_on_segment(self.nodes[e.a], self.nodes[e.b], p);
+            if d2 < best.0 {
+                best = (d2, k, s);
+            }
+        }
+        let (_, k, s) = best;
+        let e = &self.edges[k];
+        let along_a_to_b = s * e.length_m;
+        let forward = e.forward.map(|l| RoadPosition {
+            lane: l,
+            offset_m: along_a_to_b,
+        });
+        let backward = e.backward.map(|l| RoadPosition {
+            lane: l,
+            offset_m: e.length_m - along_a_to_b,
+        });
+        match (forward, backward) {
+            (Some(f), Some(b)) => {
+                if dir.is_finite()
+                    && self.lanes[b.lane].dir.dot(dir) > self.lanes[f.lane].dir.dot(dir)
+                {
+                    b
+                } else {
+                    f
+                }
+            }
+            (Some(f), None) => f,
+            (None, Some(b)) => b,
+            (None, None) => unreachable_lane(),
+        }
+    }
+
+    /// Drives `pos` forward by `distance_m` along the lanes and returns the distance actually
+    /// driven (less than asked only when the target gets stuck, see
+    /// [`RoadNetwork::is_stuck`]). Road motion of the paper's section 3.3.1:
+    ///
+    /// - Arriving at an *intersection* (a node with three or more edges), the target makes
+    ///   a U-turn with probability `u_turn_probability` if its edge is two-way; otherwise
+    ///   it takes one of the *forward* lanes out of the node (all lanes leaving the node
+    ///   except the reverse of the arriving one), each with equal probability.
+    ///   One-way lanes into the node are never taken against their direction, and a U-turn
+    ///   is never made on a one-way edge (there the draw is skipped, not redrawn).
+    /// - At other nodes the target takes the single forward lane if there is one.
+    /// - Where no forward lane exists (a dead end, or only one-way streets leading in), the
+    ///   target turns around onto the reverse lane; if its own edge is one-way too, it
+    ///   cannot leave lawfully and stops at the node for good (it stays stuck there).
+    ///
+    /// The loop continues until the whole distance is consumed, however many short edges
+    /// that crosses (at most [`MAX_LANE_CHANGES_PER_ADVANCE`] lane changes per call, after
+    /// which it stops where it is). A distance that is not finite and positive drives
+    /// nothing. `u_turn_probability` is clamped to `[0, 1]` (NaN counts as 0).
+    ///
+    /// ```
+    /// use glam::DVec2;
+    /// use rand::SeedableRng;
+    /// use standoff_targets::{RoadEdge, RoadNetwork};
+    ///
+    /// // A 100 m two-way road: a dead end at each end.
+    /// let net = RoadNetwork::new(
+    ///     vec![DVec2::ZERO, DVec2::new(100.0, 0.0)],
+    ///     &[RoadEdge { from: 0, to: 1, oneway: false }],
+    /// )?;
+    /// let mut rng = rand_pcg::Pcg64::seed_from_u64(1);
+    /// let mut pos = net.closest(DVec2::new(90.0, 0.0)); // heading east
+    /// let driven = net.advance(&mut pos, 30.0, 0.0, &mut rng);
+    /// assert_eq!(driven, 30.0);
+    /// // 10 m to the dead end, turn around, 20 m back west.
+    /// assert!((net.point(&pos) - DVec2::new(80.0, 0.0)).length() < 1e-9);
+    /// assert_eq!(net.direction(&pos), -DVec2::X);
+    /// # Ok::<(), standoff_targets::TargetError>(())
+    /// ```
+    pub fn advance(
+        &self,
+        pos: &mut RoadPosition,
+        distance_m: f64,
+        u_turn_probability: f64,
+        rng: &mut Pcg64,
+    ) -> f64 {
+        if pos.lane >= self.lanes.len() {
+            *pos = RoadPosition {
+                lane: 0,
+                offset_m: 0.0,
+            };
+        }
+        pos.offset_m = Self::clamped_offset(&self.lanes[pos.lane], pos.offset_m);
+        if !(distance_m.is_finite() && distance_m > 0.0) {
+            return 0.0;
+        }
+        let p_u = if u_turn_probability.is_nan() {
+            0.0
+        } else {
+            u_turn_probability.clamp(0.0, 1.0)
+        };
+        let mut remaining = distance_m;
+        for _ in 0..=MAX_LANE_CHANGES_PER_ADVANCE {
+            let lane = &self.lanes[pos.lane];
+            let left = lane.length_m - pos.offset_m;
+            if remaining < left {
+                pos.offset_m += remaining;
+                return distance_m;
+            }
+            remaining -= left;
+            pos.offset_m = lane.length_m;
+            match self.next_lane(pos.lane, p_u, rng) {
+                Some(next) => {
+                    pos.lane = next;
+                    pos.offset_m = 0.0;
+                }
+                None => break,
+            }
+        }
+        distance_m - remaining
+    }
+
+    /// The lane taken on arriving at the end of `lane`, `None` if stuck.
+    fn next_lane(&self, lane: usize, u_turn_probability: f64, rng: &mut Pcg64) -> Option<usize> {
+        let l = &self.lanes[lane];
+        let node = l.to;
+        if self.degree[node] >= 3
+            && l.reverse.is_some()
+            && u_turn_probability > 0.0
+            && rng.random::<f64>() < u_turn_probability
+        {
+            return l.reverse;
+        }
+        let outs = &self.out_lanes[node];
+        let forward_count = outs.len() - usize::from(l.reverse.is_some());
+        if forward_count == 0 {
+            return l.reverse;
+        }
+        let pick = if forward_count == 1 {
+            0
+        } else {
+            rng.random_range(0..forward_count)
+        };
+        outs.iter()
+            .copied()
+            .filter(|&o| Some(o) != l.reverse)
+            .nth(pick)
+    }
+}
+
+/// Every edge has at least one lane by construction; this keeps the match total.
+fn unreachable_lane() -> RoadPosition {
+    RoadPosition {
+        lane: 0,
+        offset_m: 0.0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_abs_diff_eq;
+    use rand::SeedableRng;
+
+    fn line(oneway: bool) -> RoadNetwork {
+        RoadNetwork::new(
+            vec![DVec2::ZERO, DVec2::new(10.0, 0.0), DVec2::new(20.0, 0.0)],
+            &[
+                RoadEdge {
+                    from: 0,
+                    to: 1,
+                    oneway,
+                },
+                RoadEdge {
+                    from: 1,
+                    to: 2,
+                    oneway,
+                },
+            ],
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn counts_of_a_line() {
+        let net = line(false);
+        assert_eq!(net.node_count(), 3);
+        assert_eq!(net.edge_count(), 2);
+        assert_eq!(net.lane_count(), 4);
+        assert_eq!(net.intersection_count(), 0);
+        assert_eq!(net.dead_end_count(), 2);
+        assert_eq!(net.component_count(), 1);
+        assert_abs_diff_eq!(net.total_length_m(), 20.0, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn one_way_dead_end_gets_stuck() {
+        let net = line(true);
+        let mut rng = Pcg64::seed_from_u64(0);
+        let mut pos = net.closest(DVec2::new(5.0, 1.0));
+        let driven = net.advance(&mut pos, 100.0, 0.5, &mut rng);
+        assert_abs_diff_eq!(driven, 15.0, epsilon = 1e-12);
+        assert!(net.is_stuck(&pos));
+        assert_abs_diff_eq!(net.point(&pos).x, 20.0, epsilon = 1e-12);
+        assert_eq!(net.advance(&mut pos, 1.0, 0.5, &mut rng), 0.0);
+        assert!(net.reverse(&pos).is_none());
+    }
+
+    #[test]
+    fn reverse_keeps_the_point() {
+        let net = line(false);
+        let pos = net.closest(DVec2::new(13.0, -2.0));
+        let rev = net.reverse(&pos).unwrap();
+        assert_abs_diff_eq!(net.point(&pos).x, net.point(&rev).x, epsilon = 1e-12);
+        assert_eq!(net.direction(&rev), -net.direction(&pos));
+        let towards_west = net.closest_towards(DVec2::new(13.0, -2.0), -DVec2::X);
+        assert_eq!(towards_west, rev);
+    }
+
+    #[test]
+    fn degenerate_inputs_are_defined() {
+        let net = line(false);
+        let mut rng = Pcg64::seed_from_u64(0);
+        let pos = net.closest(DVec2::NAN);
+        assert_eq!(net.point(&pos), DVec2::ZERO);
+        let mut foreign = RoadPosition {
+            lane: 99,
+            offset_m: f64::NAN,
+        };
+        assert_eq!(net.point(&foreign), DVec2::ZERO);
+        assert_eq!(net.advance(&mut foreign, f64::NAN, 0.0, &mut rng), 0.0);
+        assert_eq!(net.advance(&mut foreign, -1.0, 0.0, &mut rng), 0.0);
+        assert_eq!(foreign.lane(), 0);
+    }
+
+    #[test]
+    fn rejects_bad_edges() {
+        let nodes = vec![DVec2::ZERO, DVec2::X];
+        let e = |from, to| RoadEdge {
+            from,
+            to,
+            oneway: false,
+        };
+        assert_eq!(
+            RoadNetwork::new(nodes.clone(), &[]).unwrap_err(),
+            TargetError::NoEdges
+        );
+        assert!(matches!(
+            RoadNetwork::new(nodes.clone(), &[e(0, 2)]),
+            Err(TargetError::UnknownNode { edge: 0, .. })
+        ));
+        assert!(matches!(
+            RoadNetwork::new(nodes.clone(), &[e(0, 0)]),
+            Err(TargetError::ZeroLengthEdge { .. })
+        ));
+        assert!(matches!(
+            RoadNetwork::new(vec![DVec2::ZERO, DVec2::ZERO], &[e(0, 1)]),
+            Err(TargetError::ZeroLengthEdge { .. })
+        ));
+        assert!(matches!(
+            RoadNetwork::new(nodes.clone(), &[e(0, 1), e(1, 0)]),
+            Err(TargetError::DuplicateEdge { edge: 1, .. })
+        ));
+        assert!(matches!(
+            RoadNetwork::new(vec![DVec2::ZERO, DVec2::X, DVec2::Y], &[e(0, 1)]),
+            Err(TargetError::UnusedNode { .. })
+        ));
+    }
+}

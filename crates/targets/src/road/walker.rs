@@ -1,0 +1,319 @@
+//! A target driving at random on a road network (paper section 3.3.1).
+
+use std::sync::Arc;
+
+use glam::DVec2;
+use rand::Rng;
+use rand_distr::StandardNormal;
+use rand_pcg::Pcg64;
+
+use super::network::{RoadNetwork, RoadPosition};
+use crate::model::usable_dt;
+use crate::{TargetError, TargetModel, TargetState, validate};
+
+/// Speed and turning behaviour of a [`RoadWalker`] (and of road particles).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RoadMotion {
+    /// Slowest speed, m/s (>= 0).
+    pub speed_min_m_s: f64,
+    /// Fastest speed, m/s (>= `speed_min_m_s`).
+    pub speed_max_m_s: f64,
+    /// Standard deviation of the Gaussian speed noise added at every step, m/s (>= 0).
+    pub speed_noise_std_m_s: f64,
+    /// Probability of a U-turn on arriving at an intersection, in [0, 1].
+    pub u_turn_probability: f64,
+}
+
+impl RoadMotion {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`TargetError::InvalidParameter`] for a negative or non-finite speed or noise, or a
+    /// probability outside [0, 1]; [`TargetError::SpeedRange`] if the minimum speed exceeds
+    /// the maximum.
+    pub fn validate(&self) -> Result<(), TargetError> {
+        let min = validate::non_negative("speed_min_m_s", self.speed_min_m_s)?;
+        let max = validate::non_negative("speed_max_m_s", self.speed_max_m_s)?;
+        validate::non_negative("speed_noise_std_m_s", self.speed_noise_std_m_s)?;
+        validate::probability("u_turn_probability", self.u_turn_probability)?;
+        if min > max {
+            return Err(TargetError::SpeedRange { min, max });
+        }
+        Ok(())
+    }
+
+    /// A speed drawn uniformly in `[speed_min_m_s, speed_max_m_s]` (the paper's initial
+    /// speed distribution). Assumes validated fields.
+    pub fn sample_base_speed(&self, rng: &mut Pcg64) -> f64 {
+        if self.speed_max_m_s > self.speed_min_m_s {
+            rng.random_range(self.speed_min_m_s..=self.speed_max_m_s)
+        } else {
+            self.speed_min_m_s
+        }
+    }
+
+    /// The speed for one step: `base_speed_m_s` plus Gaussian noise of standard deviation
+    /// `speed_noise_std_m_s`, clamped to `[speed_min_m_s, speed_max_m_s]`. Assumes validated
+    /// fields; draws one normal only when the noise is positive.
+    pub fn sample_step_speed(&self, base_speed_m_s: f64, rng: &mut Pcg64) -> f64 {
+        let noise = if self.speed_noise_std_m_s > 0.0 {
+            let z: f64 = rng.sample(StandardNormal);
+            self.speed_noise_std_m_s * z
+        } else {
+            0.0
+        };
+        (base_speed_m_s + noise).clamp(self.speed_min_m_s, self.speed_max_m_s)
+    }
+}
+
+/// A ground target driving at random on a [`RoadNetwork`] (paper section 3.3.1).
+///
+/// At construction it draws a base speed uniformly in `[speed_min, speed_max]`; every step
+/// it drives at that speed plus Gaussian noise (std `speed_noise_std_m_s`), clamped to
+/// `[speed_min, speed_max]`, along its lane. At intersections it branches with equal
+/// probability or makes a U-turn, at dead ends it turns around, and it never drives
+/// against a one-way street: see [`RoadNetwork::advance`] for the exact rules, including
+/// the one-way dead end where it stops for good. It never leaves the component it starts on.
+///
+/// The reported velocity is the lane direction times the distance actually driven in the
+/// last step over its length (so zero once stuck); before the first step it is the base
+/// speed.
+///
+/// ```
+/// use std::sync::Arc;
+/// use glam::DVec2;
+/// use rand::SeedableRng;
+/// use standoff_targets::{RoadEdge, RoadMotion, RoadNetwork, RoadWalker, TargetModel};
+///
+/// // A square loop of two-way roads, 100 m a side.
+/// let nodes = vec![DVec2::ZERO, DVec2::new(100.0, 0.0), DVec2::new(100.0, 100.0), DVec2::new(0.0, 100.0)];
+/// let edges: Vec<RoadEdge> = (0..4).map(|i| RoadEdge { from: i, to: (i + 1) % 4, oneway: false }).collect();
+/// let net = Arc::new(RoadNetwork::new(nodes, &edges)?);
+/// let motion = RoadMotion { speed_min_m_s: 5.0, speed_max_m_s: 10.0, speed_noise_std_m_s: 1.0, u_turn_probability: 0.1 };
+/// let mut rng = rand_pcg::Pcg64::seed_from_u64(42);
+/// let mut target = RoadWalker::new(net.clone(), DVec2::new(50.0, -3.0), motion, &mut rng)?;
+/// for _ in 0..100 {
+///     target.advance(1.0, &mut rng);
+///     let pos = target.state().pos;
+///     let on_road = pos.x.abs() < 1e-9 || pos.y.abs() < 1e-9
+///         || (pos.x - 100.0).abs() < 1e-9 || (pos.y - 100.0).abs() < 1e-9;
+///     assert!(on_road);
+/// }
+/// # Ok::<(), standoff_targets::TargetError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct RoadWalker {
+    network: Arc<RoadNetwork>,
+    pos: RoadPosition,
+    motion: RoadMotion,
+    base_speed_m_s: f64,
+    speed_m_s: f64,
+}
+
+impl RoadWalker {
+    /// A walker starting at the road point closest to `start_pos` (m), in a random
+    /// direction (each of a two-way road's directions with probability 1/2), with a base
+    /// speed drawn uniformly in the motion's speed range.
+    ///
+    /// # Errors
+    /// [`TargetError::NonFinitePoint`] for a non-finite `start_pos`; the errors of
+    /// [`RoadMotion::validate`].
+    pub fn new(
+        network: Arc<RoadNetwork>,
+        start_pos: DVec2,
+        motion: RoadMotion,
+        rng: &mut Pcg64,
+    ) -> Result<Self, TargetError> {
+        validate::point(|| "start_pos".into(), start_pos)?;
+        let mut pos = network.closest(start_pos);
+        if let Some(rev) = network.reverse(&pos)
+            && rng.random::<bool>()
+        {
+            pos = rev;
+        }
+        Self::at(network, pos, motion, rng)
+    }
+
+    /// A walker starting exactly at `pos` (direction included), with a base speed drawn
+    /// uniformly in the motion's speed range.
+    ///
+    /// # Errors
+    /// The errors of [`RoadMotion::validate`].
+    pub fn at(
+        network: Arc<RoadNetwork>,
+        pos: RoadPosition,
+        motion: RoadMotion,
+        rng: &mut Pcg64,
+    ) -> Result<Self, TargetError> {
+        motion.validate()?;
+        let base_speed_m_s = motion.sample_base_speed(rng);
+        Ok(Self {
+            network,
+            pos,
+            motion,
+            base_speed_m_s,
+            speed_m_s: base_speed_m_s,
+        })
+    }
+
+    /// Where the walker is on the network (lane and offset).
+    pub fn position(&self) -> RoadPosition {
+        self.pos
+    }
+
+    /// The network it drives on.
+    pub fn network(&self) -> &Arc<RoadNetwork> {
+        &self.network
+    }
+
+    /// Its motion parameters.
+    pub fn motion(&self) -> &RoadMotion {
+        &self.motion
+    }
+
+    /// The base speed drawn at construction, m/s.
+    pub fn base_speed_m_s(&self) -> f64 {
+        self.base_speed_m_s
+    }
+}
+
+impl TargetModel for RoadWalker {
+    fn state(&self) -> TargetState {
+        TargetState {
+            pos: self.network.point(&self.pos),
+            vel: self.speed_m_s * self.network.direction(&self.pos),
+        }
+    }
+
+    fn advance(&mut self, dt_s: f64, rng: &mut Pcg64) {
+        if !usable_dt(dt_s) {
+            return;
+        }
+        let speed = self.motion.sample_step_speed(self.base_speed_m_s, rng);
+        let driven = self.network.advance(
+            &mut self.pos,
+            speed * dt_s,
+            self.motion.u_turn_probability,
+            rng,
+        );
+        self.speed_m_s = driven / dt_s;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::RoadEdge;
+    use rand::SeedableRng;
+
+    fn motion() -> RoadMotion {
+        RoadMotion {
+            speed_min_m_s: 2.0,
+            speed_max_m_s: 8.0,
+            speed_noise_std_m_s: 0.5,
+            u_turn_probability: 0.2,
+        }
+    }
+
+    #[test]
+    fn rejects_bad_motion() {
+        let bad = [
+            RoadMotion {
+                speed_min_m_s: -1.0,
+                ..motion()
+            },
+            RoadMotion {
+                speed_max_m_s: f64::NAN,
+                ..motion()
+            },
+            RoadMotion {
+                speed_min_m_s: 9.0,
+                ..motion()
+            },
+            RoadMotion {
+                speed_noise_std_m_s: -0.1,
+                ..motion()
+            },
+            RoadMotion {
+                speed_noise_std_m_s: f64::INFINITY,
+                ..motion()
+            },
+            RoadMotion {
+                u_turn_probability: 1.5,
+                ..motion()
+            },
+            RoadMotion {
+                u_turn_probability: f64::NAN,
+                ..motion()
+            },
+        ];
+        for m in bad {
+            assert!(m.validate().is_err(), "{m:?}");
+        }
+        assert!(matches!(
+            RoadMotion {
+                speed_min_m_s: 9.0,
+                ..motion()
+            }
+            .validate(),
+            Err(TargetError::SpeedRange { .. })
+        ));
+    }
+
+    #[test]
+    fn step_speed_stays_in_range() {
+        let m = RoadMotion {
+            speed_noise_std_m_s: 10.0,
+            ..motion()
+        };
+        let mut rng = Pcg64::seed_from_u64(5);
+        for _ in 0..1000 {
+            let base = m.sample_base_speed(&mut rng);
+            assert!((2.0..=8.0).contains(&base));
+            let v = m.sample_step_speed(base, &mut rng);
+            assert!((2.0..=8.0).contains(&v));
+        }
+    }
+
+    #[test]
+    fn velocity_is_zero_once_stuck() {
+        let net = Arc::new(
+            RoadNetwork::new(
+                vec![DVec2::ZERO, DVec2::new(10.0, 0.0)],
+                &[RoadEdge {
+                    from: 0,
+                    to: 1,
+                    oneway: true,
+                }],
+            )
+            .unwrap(),
+        );
+        let mut rng = Pcg64::seed_from_u64(1);
+        let mut w = RoadWalker::new(net, DVec2::new(1.0, 0.0), motion(), &mut rng).unwrap();
+        for _ in 0..20 {
+            w.advance(1.0, &mut rng);
+        }
+        assert_eq!(w.state().pos, DVec2::new(10.0, 0.0));
+        assert_eq!(w.state().vel, DVec2::ZERO);
+    }
+
+    #[test]
+    fn rejects_nan_start() {
+        let net = Arc::new(
+            RoadNetwork::new(
+                vec![DVec2::ZERO, DVec2::new(10.0, 0.0)],
+                &[RoadEdge {
+                    from: 0,
+                    to: 1,
+                    oneway: false,
+                }],
+            )
+            .unwrap(),
+        );
+        let mut rng = Pcg64::seed_from_u64(1);
+        assert!(matches!(
+            RoadWalker::new(net, DVec2::NAN, motion(), &mut rng),
+            Err(TargetError::NonFinitePoint { .. })
+        ));
+    }
+}
