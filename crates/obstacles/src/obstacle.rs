@@ -1,0 +1,385 @@
+//! One no-fly zone: a parry2d-f64 shape with a pose, its bounding circle and the time it
+//! becomes known.
+
+use crate::error::ObstacleError;
+use glam::DVec2;
+use parry2d_f64::math::Pose;
+use parry2d_f64::query;
+use parry2d_f64::shape::{Segment, Shape, SharedShape};
+use standoff_geometry::Circle;
+
+/// A no-fly zone: a shape (any parry2d-f64 shape: [`parry2d_f64::shape::Ball`],
+/// `Cuboid`, `Capsule`, `ConvexPolygon`, ...) placed by a pose, known from `appears_at_s` on.
+///
+/// Planning uses the shape's bounding circle ([`Obstacle::bounding_circle`], the paper's
+/// conservative treatment of non-circular shapes); clearance checks use the real shape
+/// ([`Obstacle::signed_distance_to_segment`]).
+#[derive(Debug, Clone)]
+pub struct Obstacle {
+    shape: SharedShape,
+    pose: Pose,
+    bounding: Circle,
+    appears_at_s: f64,
+}
+
+fn finite(what: &'static str, value: f64) -> Result<f64, ObstacleError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ObstacleError::NonFinite { what, value })
+    }
+}
+
+fn positive(what: &'static str, value: f64) -> Result<f64, ObstacleError> {
+    finite(what, value)?;
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ObstacleError::NonPositive { what, value })
+    }
+}
+
+fn finite_point(
+    what_x: &'static str,
+    what_y: &'static str,
+    p: DVec2,
+) -> Result<DVec2, ObstacleError> {
+    finite(what_x, p.x)?;
+    finite(what_y, p.y)?;
+    Ok(p)
+}
+
+impl Obstacle {
+    /// A circular no-fly zone (its own bounding circle), known from the start.
+    ///
+    /// Errors: non-finite centre or radius, radius `<= 0`.
+    ///
+    /// ```
+    /// use standoff_obstacles::Obstacle;
+    /// use glam::DVec2;
+    /// let o = Obstacle::circle(DVec2::new(10.0, 40.0), 45.0).unwrap();
+    /// assert_eq!(o.bounding_circle().radius, 45.0);
+    /// assert!(Obstacle::circle(DVec2::ZERO, -1.0).is_err());
+    /// ```
+    pub fn circle(center: DVec2, radius_m: f64) -> Result<Self, ObstacleError> {
+        let center = finite_point("center.x", "center.y", center)?;
+        let radius_m = positive("radius_m", radius_m)?;
+        Self::from_shape(SharedShape::ball(radius_m), Pose::from_translation(center))
+    }
+
+    /// A convex no-fly zone: the convex hull of `points` (world coordinates, m).
+    ///
+    /// Errors: a non-finite coordinate, or fewer than 3 points not all on one line.
+    ///
+    /// ```
+    /// use standoff_obstacles::Obstacle;
+    /// use glam::DVec2;
+    /// let sq = [DVec2::new(0.0, 0.0), DVec2::new(2.0, 0.0), DVec2::new(2.0, 2.0), DVec2::new(0.0, 2.0)];
+    /// let o = Obstacle::convex_polygon(&sq).unwrap();
+    /// let c = o.bounding_circle();
+    /// assert!((c.center - DVec2::new(1.0, 1.0)).length() < 1e-9);
+    /// assert!((c.radius - 2f64.sqrt()).abs() < 1e-9);
+    /// ```
+    pub fn convex_polygon(points: &[DVec2]) -> Result<Self, ObstacleError> {
+        for p in points {
+            finite_point("points.x", "points.y", *p)?;
+        }
+        let degenerate = ObstacleError::DegeneratePolygon {
+            count: points.len(),
+        };
+        if points.len() < 3 {
+            return Err(degenerate);
+        }
+        let shape = SharedShape::convex_hull(points).ok_or(degenerate.clone())?;
+        let area = shape
+            .as_convex_polygon()
+            .map(|poly| {
+                let pts = poly.points();
+                (0..pts.len())
+                    .map(|i| pts[i].perp_dot(pts[(i + 1) % pts.len()]))
+                    .sum::<f64>()
+                    / 2.0
+            })
+            .unwrap_or(0.0);
+        if area.is_nan() || area.abs() <= 0.0 {
+            return Err(degenerate);
+        }
+        Self::from_shape(shape, Pose::identity())
+    }
+
+    /// A rectangular no-fly zone centred at `center`, with half sizes `half_extents` (m) along
+    /// its own axes, rotated by `angle_rad` (CCW from east).
+    ///
+    /// Errors: non-finite input, a half extent `<= 0`.
+    pub fn rectangle(
+        center: DVec2,
+        half_extents: DVec2,
+        angle_rad: f64,
+    ) -> Result<Self, ObstacleError> {
+        let center = finite_point("center.x", "center.y", center)?;
+        positive("half_extents.x", half_extents.x)?;
+        positive("half_extents.y", half_extents.y)?;
+        finite("angle_rad", angle_rad)?;
+        Self::from_shape(
+            SharedShape::cuboid(half_extents.x, half_extents.y),
+            Pose::new(center, angle_rad),
+        )
+    }
+
+    /// A stadium-shaped no-fly zone: all points within `radius_m` of the segment `a`-`b`.
+    ///
+    /// Errors: non-finite input, radius `<= 0`.
+    pub fn capsule(a: DVec2, b: DVec2, radius_m: f64) -> Result<Self, ObstacleError> {
+        let a = finite_point("a.x", "a.y", a)?;
+        let b = finite_point("b.x", "b.y", b)?;
+        let radius_m = positive("radius_m", radius_m)?;
+        Self::from_shape(SharedShape::capsule(a, b, radius_m), Pose::identity())
+    }
+
+    /// Any parry2d-f64 shape placed by `pose`; its bounding circle is parry's bounding sphere.
+    ///
+    /// Errors: a non-finite pose, or a non-finite or non-positive bounding radius (an empty
+    /// or unbounded shape such as a half-space).
+    pub fn from_shape(shape: SharedShape, pose: Pose) -> Result<Self, ObstacleError> {
+        finite("pose.translation.x", pose.translation.x)?;
+        finite("pose.translation.y", pose.translation.y)?;
+        let sphere = shape.compute_bounding_sphere(&pose);
+        let center = finite_point("bounding_center.x", "bounding_center.y", sphere.center())?;
+        let radius = positive("bounding_radius_m", sphere.radius())?;
+        Ok(Self {
+            shape,
+            pose,
+            bounding: Circle::new(center, radius),
+            appears_at_s: f64::NEG_INFINITY,
+        })
+    }
+
+    /// The same obstacle, known only from time `t_s` on (s). The default is
+    /// `f64::NEG_INFINITY`: known from the start. `+inf` means never known.
+    ///
+    /// Errors: NaN.
+    ///
+    /// ```
+    /// use standoff_obstacles::Obstacle;
+    /// use glam::DVec2;
+    /// let o = Obstacle::circle(DVec2::ZERO, 5.0).unwrap().appearing_at(30.0).unwrap();
+    /// assert!(!o.is_known_at(29.9));
+    /// assert!(o.is_known_at(30.0));
+    /// ```
+    pub fn appearing_at(mut self, t_s: f64) -> Result<Self, ObstacleError> {
+        if t_s.is_nan() {
+            return Err(ObstacleError::NanAppearanceTime);
+        }
+        self.appears_at_s = t_s;
+        Ok(self)
+    }
+
+    /// Time (s) from which the obstacle is known.
+    pub fn appears_at_s(&self) -> f64 {
+        self.appears_at_s
+    }
+
+    /// Whether the obstacle is known at time `t_s` (`appears_at_s <= t_s`).
+    pub fn is_known_at(&self, t_s: f64) -> bool {
+        self.appears_at_s <= t_s
+    }
+
+    /// The circle enclosing the shape, used for planning (a circle is its own bounding
+    /// circle).
+    pub fn bounding_circle(&self) -> Circle {
+        self.bounding
+    }
+
+    /// The parry2d-f64 shape (in its local frame).
+    pub fn shape(&self) -> &dyn Shape {
+        &*self.shape.0
+    }
+
+    /// The pose placing the shape in the world.
+    pub fn pose(&self) -> Pose {
+        self.pose
+    }
+
+    /// Signed distance (m) from point `p` to the shape: positive outside, negative inside
+    /// (minus the distance to the boundary), zero on it. A non-finite `p` gives `+inf`.
+    ///
+    /// ```
+    /// use standoff_obstacles::Obstacle;
+    /// use glam::DVec2;
+    /// let o = Obstacle::rectangle(DVec2::ZERO, DVec2::new(2.0, 1.0), 0.0).unwrap();
+    /// assert!((o.signed_distance_to_point(DVec2::new(5.0, 0.0)) - 3.0).abs() < 1e-9);
+    /// assert!((o.signed_distance_to_point(DVec2::ZERO) + 1.0).abs() < 1e-9);
+    /// ```
+    pub fn signed_distance_to_point(&self, p: DVec2) -> f64 {
+        if !p.is_finite() {
+            return f64::INFINITY;
+        }
+        let proj = self.shape.project_point(&self.pose, p, false);
+        let d = proj.point.distance(p);
+        let signed = if proj.is_inside { -d } else { d };
+        if signed.is_nan() {
+            // parry cannot project a ball's centre; the bounding circle is exact there.
+            self.bounding.signed_distance(p)
+        } else {
+            signed
+        }
+    }
+
+    /// Signed clearance (m) of the flown segment `a`-`b` from the shape: the distance between
+    /// them when apart, minus the penetration depth (parry's contact query: the shortest
+    /// translation separating the segment from the shape) when they overlap.
+    ///
+    /// A zero-length segment is the point `a` ([`Obstacle::signed_distance_to_point`]). A
+    /// non-finite endpoint gives `+inf` (such a segment is nowhere). If parry does not support
+    /// the shape pair (or returns NaN), the bounding circle is used, which is conservative.
+    ///
+    /// ```
+    /// use standoff_obstacles::Obstacle;
+    /// use glam::DVec2;
+    /// let o = Obstacle::circle(DVec2::ZERO, 1.0).unwrap();
+    /// let apart = o.signed_distance_to_segment(DVec2::new(-5.0, 3.0), DVec2::new(5.0, 3.0));
+    /// assert!((apart - 2.0).abs() < 1e-9);
+    /// let through = o.signed_distance_to_segment(DVec2::new(-5.0, 0.5), DVec2::new(5.0, 0.5));
+    /// assert!((through + 0.5).abs() < 1e-9);
+    /// ```
+    pub fn signed_distance_to_segment(&self, a: DVec2, b: DVec2) -> f64 {
+        if !(a.is_finite() && b.is_finite()) {
+            return f64::INFINITY;
+        }
+        if a.distance_squared(b) <= 1e-24 {
+            return self.signed_distance_to_point(a);
+        }
+        let seg = Segment::new(a, b);
+        let id = Pose::identity();
+        let d = match query::distance(&id, &seg, &self.pose, self.shape()) {
+            Ok(d) if d.distance > 0.0 => d.distance,
+            _ => match query::contact(&id, &seg, &self.pose, self.shape(), 0.0) {
+                Ok(Some(c)) => c.dist.min(0.0),
+                Ok(None) => 0.0,
+                Err(_) => f64::NAN,
+            },
+        };
+        if d.is_nan() {
+            // Unsupported pair or a degenerate query: the bounding circle (conservative).
+            circle_segment_signed(&self.bounding, a, b)
+        } else {
+            d
+        }
+    }
+
+    /// Boundary points of the shape, counter-clockwise, for plotting: the vertices of a
+    /// polygon or rectangle; `n` points on a circle; for other shapes (capsules included) `n`
+    /// points found by projecting a circle of directions onto the shape. `n` is at least 8.
+    pub fn outline(&self, n: usize) -> Vec<DVec2> {
+        let n = n.max(8);
+        if let Some(poly) = self.shape.as_convex_polygon() {
+            return poly
+                .points()
+                .iter()
+                .map(|p| self.pose.transform_point(*p))
+                .collect();
+        }
+        if let Some(cuboid) = self.shape.as_cuboid() {
+            let h = cuboid.half_extents;
+            return [(1.0, -1.0), (1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0)]
+                .iter()
+                .map(|&(sx, sy)| self.pose.transform_point(DVec2::new(sx * h.x, sy * h.y)))
+                .collect();
+        }
+        let c = self.bounding;
+        (0..n)
+            .map(|i| {
+                let dir = DVec2::from_angle(std::f64::consts::TAU * i as f64 / n as f64);
+                let far = c.center + dir * (2.0 * c.radius + 1.0);
+                self.shape.project_point(&self.pose, far, true).point
+            })
+            .collect()
+    }
+}
+
+/// Signed distance of a segment from a disc: closest-point distance minus the radius.
+fn circle_segment_signed(c: &Circle, a: DVec2, b: DVec2) -> f64 {
+    let ab = b - a;
+    let t = ((c.center - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
+    (a + ab * t).distance(c.center) - c.radius
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_abs_diff_eq;
+
+    #[test]
+    fn bounding_circles_enclose_the_shapes() {
+        let rect = Obstacle::rectangle(DVec2::new(5.0, 5.0), DVec2::new(3.0, 4.0), 0.3).unwrap();
+        assert_abs_diff_eq!(rect.bounding_circle().radius, 5.0, epsilon = 1e-9);
+        assert_abs_diff_eq!(rect.bounding_circle().center.x, 5.0, epsilon = 1e-9);
+        let cap = Obstacle::capsule(DVec2::ZERO, DVec2::new(10.0, 0.0), 2.0).unwrap();
+        assert_abs_diff_eq!(cap.bounding_circle().radius, 7.0, epsilon = 1e-9);
+        for o in [&rect, &cap] {
+            for p in o.outline(64) {
+                assert!(o.bounding_circle().signed_distance(p) <= 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn polygon_clearance_uses_the_real_shape_not_the_circle() {
+        let sq = [
+            DVec2::new(-1.0, -1.0),
+            DVec2::new(1.0, -1.0),
+            DVec2::new(1.0, 1.0),
+            DVec2::new(-1.0, 1.0),
+        ];
+        let o = Obstacle::convex_polygon(&sq).unwrap();
+        // Passes inside the bounding circle (radius sqrt 2) but outside the square.
+        let d = o.signed_distance_to_segment(DVec2::new(-3.0, 1.2), DVec2::new(3.0, 1.2));
+        assert_abs_diff_eq!(d, 0.2, epsilon = 1e-9);
+        let d = o.signed_distance_to_segment(DVec2::new(-3.0, 0.75), DVec2::new(3.0, 0.75));
+        assert_abs_diff_eq!(d, -0.25, epsilon = 1e-6);
+        // A segment wholly inside: the depth to get it out.
+        let d = o.signed_distance_to_segment(DVec2::new(-0.5, 0.0), DVec2::new(0.5, 0.0));
+        assert_abs_diff_eq!(d, -1.0, epsilon = 1e-6);
+    }
+
+    #[test]
+    fn bad_input_is_rejected_with_the_value() {
+        assert_eq!(
+            Obstacle::circle(DVec2::new(f64::NAN, 0.0), 1.0)
+                .unwrap_err()
+                .to_string(),
+            "obstacle center.x must be finite, got NaN"
+        );
+        assert_eq!(
+            Obstacle::circle(DVec2::ZERO, 0.0).unwrap_err().to_string(),
+            "obstacle radius_m must be > 0, got 0"
+        );
+        let line = [DVec2::ZERO, DVec2::X, DVec2::new(2.0, 0.0)];
+        assert!(matches!(
+            Obstacle::convex_polygon(&line),
+            Err(ObstacleError::DegeneratePolygon { count: 3 })
+        ));
+        assert!(Obstacle::convex_polygon(&line[..2]).is_err());
+        assert!(
+            Obstacle::circle(DVec2::ZERO, 1.0)
+                .unwrap()
+                .appearing_at(f64::NAN)
+                .is_err()
+        );
+    }
+
+    #[test]
+    fn non_finite_queries_are_far_away() {
+        let o = Obstacle::circle(DVec2::ZERO, 1.0).unwrap();
+        assert_eq!(o.signed_distance_to_point(DVec2::NAN), f64::INFINITY);
+        assert_eq!(
+            o.signed_distance_to_segment(DVec2::ZERO, DVec2::INFINITY),
+            f64::INFINITY
+        );
+        assert_abs_diff_eq!(
+            o.signed_distance_to_segment(DVec2::ZERO, DVec2::ZERO),
+            -1.0,
+            epsilon = 1e-12
+        );
+    }
+}

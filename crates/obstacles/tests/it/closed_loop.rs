@@ -1,0 +1,131 @@
+//! Closed loop: a turn-limited UAV flying DESIGN.md's heading-then-move step along the first
+//! leg of a plan recomputed every sample, around obstacles inflated by `safety_margin_m`,
+//! never flies a segment into a real obstacle.
+
+use crate::common::{field, outside, point};
+use glam::DVec2;
+use proptest::prelude::*;
+use standoff_geometry::Circle;
+use standoff_obstacles::{Obstacle, ObstacleField, PaperConfig, Planner, safety_margin_m};
+use std::f64::consts::PI;
+
+const SPEED_M_S: f64 = 14.0;
+const DT_S: f64 = 1.0;
+
+/// Wraps to (-pi, pi].
+fn wrap(a: f64) -> f64 {
+    let w = a.rem_euclid(2.0 * PI);
+    if w > PI { w - 2.0 * PI } else { w }
+}
+
+/// Flies from `start` (heading `heading`) to `goal`; returns the smallest signed clearance
+/// of the flown segments from the field's real shapes, and whether the goal was reached.
+fn fly(
+    field: &ObstacleField,
+    planner: Planner,
+    turn_rate: f64,
+    start: DVec2,
+    mut heading: f64,
+    goal: DVec2,
+) -> (f64, bool) {
+    let margin = safety_margin_m(SPEED_M_S, turn_rate, DT_S);
+    let mut pos = start;
+    let mut worst = f64::INFINITY;
+    for k in 0..400 {
+        let t_s = k as f64 * DT_S;
+        if pos.distance(goal) <= SPEED_M_S * DT_S {
+            return (worst, true);
+        }
+        let circles = field.planning_circles(t_s, margin);
+        let plan = planner.plan(pos, goal, &circles).unwrap();
+        let desired = plan
+            .path
+            .direction_at_start()
+            .map_or(heading, |d| d.y.atan2(d.x));
+        let max_turn = turn_rate * DT_S;
+        heading = wrap(heading + wrap(desired - heading).clamp(-max_turn, max_turn));
+        let next = pos + DVec2::from_angle(heading) * SPEED_M_S * DT_S;
+        worst = worst.min(field.segment_clearance_m(pos, next, t_s));
+        pos = next;
+    }
+    (worst, false)
+}
+
+fn circle_field(circles: &[Circle]) -> ObstacleField {
+    ObstacleField::new(
+        circles
+            .iter()
+            .map(|c| Obstacle::circle(c.center, c.radius).unwrap())
+            .collect(),
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(60))]
+
+    #[test]
+    fn flown_segments_never_enter_an_obstacle(
+        circles in field(10),
+        start in point(),
+        goal in point(),
+        heading in -PI..PI,
+        turn_deg_s in 15.0..60.0f64,
+        paper in any::<bool>(),
+    ) {
+        let turn_rate = turn_deg_s.to_radians();
+        let margin = safety_margin_m(SPEED_M_S, turn_rate, DT_S);
+        let inflated: Vec<_> = circles.iter().map(|c| c.inflated(margin)).collect();
+        // Start far enough out to turn onto any first leg; goal outside the inflated discs.
+        prop_assume!(outside(start, &inflated, margin) && outside(goal, &inflated, 0.0));
+        let planner = if paper { Planner::Paper(PaperConfig::default()) } else { Planner::Exact };
+        let (clearance, _) = fly(&circle_field(&circles), planner, turn_rate, start, heading, goal);
+        prop_assert!(clearance >= 0.0, "clearance {clearance}");
+    }
+}
+
+/// An obstacle that appears mid-flight, ahead of the UAV, beyond the margin: avoided.
+#[test]
+fn obstacle_appearing_ahead_is_avoided() {
+    let turn_rate = 30f64.to_radians();
+    let margin = safety_margin_m(SPEED_M_S, turn_rate, DT_S);
+    // The UAV flies east along y = 0; at t = 10 s (x = 140 m) a 40 m zone appears at x = 400.
+    let zone = Obstacle::circle(DVec2::new(400.0, 0.0), 40.0)
+        .unwrap()
+        .appearing_at(10.0)
+        .unwrap();
+    let field = ObstacleField::new(vec![zone]);
+    assert!(400.0 - 40.0 - margin - 140.0 > margin);
+    let (clearance, reached) = fly(
+        &field,
+        Planner::Exact,
+        turn_rate,
+        DVec2::ZERO,
+        0.0,
+        DVec2::new(800.0, 0.0),
+    );
+    assert!(reached);
+    assert!(clearance >= 0.0, "clearance {clearance}");
+    assert!(
+        clearance < margin + SPEED_M_S,
+        "it did go round it, not far away: {clearance}"
+    );
+}
+
+/// A rectangular no-fly zone is planned around through its bounding circle, and its real
+/// outline is never entered.
+#[test]
+fn polygon_zone_is_avoided() {
+    let turn_rate = 30f64.to_radians();
+    let zone = Obstacle::rectangle(DVec2::new(300.0, 10.0), DVec2::new(60.0, 20.0), 0.4).unwrap();
+    let field = ObstacleField::new(vec![zone]);
+    let (clearance, reached) = fly(
+        &field,
+        Planner::Exact,
+        turn_rate,
+        DVec2::ZERO,
+        0.5,
+        DVec2::new(600.0, 0.0),
+    );
+    assert!(reached);
+    assert!(clearance >= 0.0, "clearance {clearance}");
+}
