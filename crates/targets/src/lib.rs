@@ -21,6 +21,7 @@
 //! | [`RoadNetwork`] / [`RoadEdge`] / [`RoadPosition`] | road graph with directed lanes; closest point, [`RoadNetwork::advance`] (section 3.3.1 motion rules) |
 //! | [`RoadNetwork::from_toml_str`] | load the TOML map format below |
 //! | [`RoadNetwork::from_geojson_str`] | load OpenStreetMap-style GeoJSON, ways split at shared vertices |
+//! | [`RoadNetwork::largest_strong_component`] | the part of a map where no target gets stuck in a one-way dead end |
 //! | [`LocalProjection`] | lon/lat to local metres (equirectangular, WGS84 radii; 16 m error at 10 km, 60.5° N) |
 //! | [`RoadWalker`] / [`RoadMotion`] | random driving on a road network (section 3.3.1) |
 //! | [`paper`] | the target parameters of figure 11 |

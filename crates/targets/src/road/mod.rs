@@ -7,6 +7,7 @@
 mod geojson;
 mod network;
 mod projection;
+mod strong;
 mod toml_map;
 mod walker;
 

@@ -62,24 +62,24 @@ pub(crate) struct EdgeDirs {
 }
 
 #[derive(Debug, Clone)]
-struct Edge {
-    a: usize,
-    b: usize,
-    length_m: f64,
+pub(super) struct Edge {
+    pub(super) a: usize,
+    pub(super) b: usize,
+    pub(super) length_m: f64,
     /// Lane `a -> b`, if driven that way.
-    forward: Option<usize>,
+    pub(super) forward: Option<usize>,
     /// Lane `b -> a`, if driven that way.
-    backward: Option<usize>,
+    pub(super) backward: Option<usize>,
 }
 
 #[derive(Debug, Clone)]
-struct Lane {
-    edge: usize,
-    from: usize,
-    to: usize,
-    length_m: f64,
-    dir: DVec2,
-    reverse: Option<usize>,
+pub(super) struct Lane {
+    pub(super) edge: usize,
+    pub(super) from: usize,
+    pub(super) to: usize,
+    pub(super) length_m: f64,
+    pub(super) dir: DVec2,
+    pub(super) reverse: Option<usize>,
 }
 
 /// A road network: nodes (points, m) joined by straight edges, each edge driven in one or
@@ -99,15 +99,15 @@ struct Lane {
 /// [`RoadNetwork::from_geojson_str`].
 #[derive(Debug, Clone)]
 pub struct RoadNetwork {
-    nodes: Vec<DVec2>,
-    names: Vec<Option<String>>,
-    edges: Vec<Edge>,
-    lanes: Vec<Lane>,
-    out_lanes: Vec<Vec<usize>>,
-    degree: Vec<usize>,
-    component: Vec<usize>,
-    component_count: usize,
-    reference: Option<(f64, f64)>,
+    pub(super) nodes: Vec<DVec2>,
+    pub(super) names: Vec<Option<String>>,
+    pub(super) edges: Vec<Edge>,
+    pub(super) lanes: Vec<Lane>,
+    pub(super) out_lanes: Vec<Vec<usize>>,
+    pub(super) degree: Vec<usize>,
+    pub(super) component: Vec<usize>,
+    pub(super) component_count: usize,
+    pub(super) reference: Option<(f64, f64)>,
 }
 
 impl RoadNetwork {
@@ -206,7 +206,7 @@ impl RoadNetwork {
     }
 
     /// Builds lanes, adjacency and components from validated parts.
-    fn assemble(
+    pub(super) fn assemble(
         nodes: Vec<DVec2>,
         names: Vec<Option<String>>,
         dirs: &[EdgeDirs],
@@ -514,7 +514,8 @@ impl RoadNetwork {
     /// - At other nodes the target takes the single forward lane if there is one.
     /// - Where no forward lane exists (a dead end, or only one-way streets leading in), the
     ///   target turns around onto the reverse lane; if its own edge is one-way too, it
-    ///   cannot leave lawfully and stops at the node for good (it stays stuck there).
+    ///   cannot leave lawfully and stops at the node for good (it stays stuck there; use
+    ///   [`RoadNetwork::largest_strong_component`] for a map without such traps).
     ///
     /// The loop continues until the whole distance is consumed, however many short edges
     /// that crosses (at most [`MAX_LANE_CHANGES_PER_ADVANCE`] lane changes per call, after

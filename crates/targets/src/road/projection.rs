@@ -17,10 +17,13 @@ const WGS84_E2: f64 = 6.694_379_990_141_3e-3;
 /// where `M` is the meridional and `N` the prime-vertical radius of curvature. East = +x,
 /// north = +y, metres. Scales are exact at the reference; the error grows with the square of
 /// the distance, mostly because meridians converge (`cos lat` is frozen at `lat0`).
-/// Measured against WGS84 geodesics (Vincenty), the worst position error at 10 km from the
-/// reference is **16.0 m at 60.5° N** (Kouvola), 9.1 m at 45°, below 0.01 m at the equator;
-/// at 1 km it is 0.16 m at 60.5° N, and within the Kouvola extract (at most 1.4 km from its
-/// centre) it stays below 0.4 m, under the width of a road. Longitude differences are
+/// Measured against WGS84 geodesics (Vincenty; error = distance from the azimuthal
+/// equidistant position, which has the exact geodesic distance and azimuth from the
+/// reference), the worst position error at 10 km from the reference is **16.0 m at
+/// 60.5° N** (Kouvola; 5.3 m of it along the line to the reference), 9.1 m at 45° N and
+/// below 0.01 m at the equator; at 1 km it is 0.16 m at 60.5° N. Over the Kouvola extract
+/// (every vertex within 1.52 km of its centre) it is at most 0.35 m, and distances between
+/// vertices are off by at most 0.51 m: under the width of a road. Longitude differences are
 /// wrapped into [-180°, 180°), so a map may straddle the antimeridian.
 ///
 /// ```
@@ -107,6 +110,23 @@ mod tests {
             max_relative = 1e-6 * 100.0
         );
         assert_relative_eq!(proj.to_local(1.0, 60.0).x, 55_799.98, max_relative = 1e-6);
+    }
+
+    #[test]
+    fn error_at_10_km_is_as_documented() {
+        // Points 10 km from (26.95, 60.5) by Vincenty's direct formula on WGS84 (computed
+        // outside this crate): azimuth 54.6 deg (the worst one) and due north.
+        let proj = LocalProjection::new(26.95, 60.5).unwrap();
+        let az = 54.6_f64.to_radians();
+        let exact = 1e4 * DVec2::new(az.sin(), az.cos());
+        let err = proj
+            .to_local(27.098_561_756_027_64, 60.551_907_658_447_64)
+            .distance(exact);
+        assert!((15.9..=16.1).contains(&err), "{err}");
+        let err = proj
+            .to_local(26.95, 60.589_749_287_885_07)
+            .distance(DVec2::new(0.0, 1e4));
+        assert!(err < 0.1, "{err}");
     }
 
     #[test]

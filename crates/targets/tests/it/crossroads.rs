@@ -63,6 +63,21 @@ fn counts_match_the_hand_count() {
     );
 }
 
+#[test]
+fn strong_component_drops_the_one_way_dead_end_and_the_island() {
+    let core = net().largest_strong_component().unwrap();
+    // c, n, (100,100), e, s, p: w is reachable but cannot be left, i-j is unreachable.
+    assert_eq!(core.node_count(), 6);
+    assert_eq!(core.edge_count(), 6);
+    assert_eq!(core.lane_count(), 10);
+    assert_eq!(core.intersection_count(), 2);
+    assert_eq!(core.dead_end_count(), 2);
+    assert_eq!(core.component_count(), 1);
+    assert_eq!(core.oneway_count(), 2);
+    assert!(core.node_by_name("w").is_none() && core.node_by_name("i").is_none());
+    assert_eq!(core.node_degree(core.node_by_name("c").unwrap()), 3);
+}
+
 fn motion(u_turn_probability: f64) -> RoadMotion {
     RoadMotion {
         speed_min_m_s: 4.0,

@@ -185,10 +185,11 @@ fn oneway_segments(raw: &RawWays, proj: &LocalProjection) -> Vec<(DVec2, DVec2)>
     out
 }
 
-#[test]
-fn an_hour_of_driving_stays_on_the_roads_and_obeys_one_way_streets() {
+/// Drives 8 seeded walkers for an hour each on `net` and checks, against the raw JSON,
+/// that they stay on the roads and on their component and never drive against a one-way
+/// street. Returns (samples on the inside of one-way segments, runs that ended stuck).
+fn drive_an_hour(net: &Arc<RoadNetwork>) -> (usize, usize) {
     let raw = RawWays::load();
-    let net = Arc::new(RoadNetwork::from_geojson_str(KOUVOLA_GEOJSON, None).unwrap());
     let (lon0, lat0) = net.reference().unwrap();
     let proj = LocalProjection::new(lon0, lat0).unwrap();
     let all_segments: Vec<(DVec2, DVec2)> = raw
@@ -250,7 +251,101 @@ fn an_hour_of_driving_stays_on_the_roads_and_obeys_one_way_streets() {
             stuck_runs += 1;
         }
     }
-    // One-way streets were actually driven, and not every run ended in a one-way dead end.
+    (oneway_samples, stuck_runs)
+}
+
+#[test]
+fn an_hour_of_driving_stays_on_the_roads_and_obeys_one_way_streets() {
+    let net = Arc::new(RoadNetwork::from_geojson_str(KOUVOLA_GEOJSON, None).unwrap());
+    let (oneway_samples, stuck_runs) = drive_an_hour(&net);
+    // One-way streets were actually driven. On the full extract some runs end in one of its
+    // one-way dead ends (legal: they stop there), but not all of them.
     assert!(oneway_samples > 100, "{oneway_samples}");
     assert!(stuck_runs < 8);
+}
+
+#[test]
+fn an_hour_on_the_strong_component_never_gets_stuck() {
+    let full = RoadNetwork::from_geojson_str(KOUVOLA_GEOJSON, None).unwrap();
+    let net = Arc::new(full.largest_strong_component().unwrap());
+    let (oneway_samples, stuck_runs) = drive_an_hour(&net);
+    assert!(oneway_samples > 100, "{oneway_samples}");
+    assert_eq!(stuck_runs, 0);
+}
+
+#[test]
+fn strong_component_matches_a_naive_count() {
+    // Naive strong connectivity from the raw JSON: u and v are strongly connected when each
+    // reaches the other along allowed directions (a search per vertex).
+    let raw = RawWays::load();
+    let mut out: BTreeMap<Vertex, BTreeSet<Vertex>> = BTreeMap::new();
+    for (coords, oneway) in &raw.ways {
+        for pair in coords.windows(2) {
+            let (a, b) = (RawWays::vertex(pair[0]), RawWays::vertex(pair[1]));
+            out.entry(a).or_default();
+            out.entry(b).or_default();
+            match oneway.as_deref() {
+                Some("yes") => {
+                    out.get_mut(&a).unwrap().insert(b);
+                }
+                Some("-1") => {
+                    out.get_mut(&b).unwrap().insert(a);
+                }
+                _ => {
+                    out.get_mut(&a).unwrap().insert(b);
+                    out.get_mut(&b).unwrap().insert(a);
+                }
+            }
+        }
+    }
+    let reach = |from: Vertex| {
+        let mut seen = BTreeSet::from([from]);
+        let mut stack = vec![from];
+        while let Some(x) = stack.pop() {
+            for &y in &out[&x] {
+                if seen.insert(y) {
+                    stack.push(y);
+                }
+            }
+        }
+        seen
+    };
+    let reach_all: BTreeMap<Vertex, BTreeSet<Vertex>> =
+        out.keys().map(|&v| (v, reach(v))).collect();
+    let adj = raw.adjacency();
+    let mut best: (usize, BTreeSet<Vertex>) = (0, BTreeSet::new());
+    for &v in out.keys() {
+        let scc: BTreeSet<Vertex> = reach_all[&v]
+            .iter()
+            .copied()
+            .filter(|u| reach_all[u].contains(&v))
+            .collect();
+        let inside = scc
+            .iter()
+            .map(|u| adj[u].iter().filter(|w| scc.contains(w)).count())
+            .sum::<usize>()
+            / 2;
+        if inside > best.0 {
+            best = (inside, scc);
+        }
+    }
+    let (edges, scc) = best;
+    let degree = |u: &Vertex| adj[u].iter().filter(|w| scc.contains(w)).count();
+    let intersections = scc.iter().filter(|u| degree(u) >= 3).count();
+    let dead_ends = scc.iter().filter(|u| degree(u) == 1).count();
+
+    let core = RoadNetwork::from_geojson_str(KOUVOLA_GEOJSON, None)
+        .unwrap()
+        .largest_strong_component()
+        .unwrap();
+    assert_eq!(core.node_count(), scc.len());
+    assert_eq!(core.edge_count(), edges);
+    assert_eq!(core.intersection_count(), intersections);
+    assert_eq!(core.dead_end_count(), dead_ends);
+    assert_eq!(core.component_count(), 1);
+    // As counted by the separate Python script.
+    assert_eq!(
+        (scc.len(), edges, intersections, dead_ends),
+        (647, 682, 129, 91)
+    );
 }
