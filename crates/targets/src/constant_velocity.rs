@@ -66,9 +66,11 @@ impl TargetModel for ConstantVelocity {
         }
     }
 
+    /// Steps that would carry the position beyond the range of `f64` are ignored.
     fn advance(&mut self, dt_s: f64, _rng: &mut Pcg64) {
-        if usable_dt(dt_s) {
-            self.elapsed_s += dt_s;
+        let next_s = self.elapsed_s + dt_s;
+        if usable_dt(dt_s) && (self.start_pos + next_s * self.vel).is_finite() {
+            self.elapsed_s = next_s;
         }
     }
 }

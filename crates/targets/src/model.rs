@@ -19,7 +19,8 @@ pub struct TargetState {
 /// the same `rng` seed give the same trajectory. Deterministic models never touch `rng`.
 ///
 /// `advance` with `dt_s <= 0`, NaN or infinite `dt_s` leaves the target unchanged (time does
-/// not run backwards), for every model.
+/// not run backwards), for every model; so does a step so large that the position would
+/// leave the range of `f64`. The state is always finite.
 pub trait TargetModel: Send + Sync + std::fmt::Debug {
     /// Current position and velocity.
     fn state(&self) -> TargetState;

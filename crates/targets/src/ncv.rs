@@ -136,13 +136,17 @@ impl TargetModel for NearlyConstantVelocity {
         let max = self.params.speed_max_m_s;
         let speed = v1.length();
         if !speed.is_finite() {
-            // Only reachable with absurd inputs (e.g. dt of 1e-300): keep the old velocity.
+            // Only reachable with absurd steps (e.g. dt of 1e-300): keep the old velocity.
             v1 = v0;
         } else if speed > max {
             v1 *= max / speed;
         }
-        self.pos += 0.5 * dt_s * (v0 + v1);
-        self.vel = v1;
+        let pos = self.pos + 0.5 * dt_s * (v0 + v1);
+        // A step that would carry the position beyond the range of f64 is ignored.
+        if pos.is_finite() {
+            self.pos = pos;
+            self.vel = v1;
+        }
     }
 }
 

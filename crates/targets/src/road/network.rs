@@ -497,7 +497,11 @@ impl RoadNetwork {
             }
             (Some(f), None) => f,
             (None, Some(b)) => b,
-            (None, None) => unreachable_lane(),
+            // Every edge has at least one lane by construction.
+            (None, None) => RoadPosition {
+                lane: 0,
+                offset_m: 0.0,
+            },
         }
     }
 
@@ -609,14 +613,6 @@ impl RoadNetwork {
             .copied()
             .filter(|&o| Some(o) != l.reverse)
             .nth(pick)
-    }
-}
-
-/// Every edge has at least one lane by construction; this keeps the match total.
-fn unreachable_lane() -> RoadPosition {
-    RoadPosition {
-        lane: 0,
-        offset_m: 0.0,
     }
 }
 

@@ -68,8 +68,13 @@ pub(crate) struct Clock {
 }
 
 impl Clock {
+    /// Adds a step; a step that would overflow `f64` is ignored (the schedule has long
+    /// ended by then).
     pub(crate) fn add(&mut self, dt_s: f64) {
         let t = self.sum + dt_s;
+        if !t.is_finite() {
+            return;
+        }
         if self.sum.abs() >= dt_s.abs() {
             self.compensation += (self.sum - t) + dt_s;
         } else {

@@ -5,6 +5,7 @@ mod crossroads;
 mod kinematic;
 mod osm;
 mod overshoot;
+mod props;
 mod waypoints;
 
 use rand::SeedableRng;
