@@ -1,1 +1,105 @@
-//! Placeholder for standoff-sim.
+//! Scenario files, the fixed-increment time loop, metrics and outputs for UAV standoff
+//! tracking simulations.
+//!
+//! `standoff-sim` is the orchestrator of the `standoff` workspace: it reads a TOML scenario,
+//! checks it, flies one or more UAVs with the guidance laws of `standoff-guidance` against a
+//! target of `standoff-targets`, and reports metrics, a trajectory and plot data. It is the
+//! only library crate that touches files.
+//!
+//! # Catalogue
+//!
+//! | What | Where |
+//! | --- | --- |
+//! | Read and validate a scenario file; every problem with key and line | [`load_scenario`], [`parse_scenario`], [`ScenarioError`], [`Problem`] |
+//! | The validated scenario | [`Scenario`], [`UavConfig`], [`TargetSpec`], [`SimSettings`], [`MetricsSettings`], [`LawKind`], [`Flag`] |
+//! | The time loop of DESIGN.md (sensor, guidance, turn-limited step) | [`run`] |
+//! | Metrics per UAV, as defined in `docs/scenario-format.md` | [`Metrics`] |
+//! | Summary and its JSON | [`Summary`], [`UavSummary`], [`summary_json`] |
+//! | Trajectory and its CSV | [`Sample`], [`UavSample`], [`trajectory_csv`] |
+//! | Plot data for the CLI's SVG | [`PlotData`], [`UavPath`] |
+//! | Atomic output files | [`write_outputs_atomic`] |
+//! | Resource limits | [`limits`] |
+//!
+//! The scenario format is documented key by key in `docs/scenario-format.md`.
+//!
+//! # Example
+//!
+//! ```
+//! use std::path::Path;
+//!
+//! let text = r#"
+//! name = "lvfg-vs-tlvfg"
+//! [sim]
+//! dt_s = 1.0
+//! duration_s = 300.0
+//!
+//! [[uavs]]
+//! name = "lvfg"
+//! law = "lvfg"
+//! position_m = [100.0, 100.0]
+//! relative_heading_deg = 0.0
+//! speed_m_s = 14.0
+//! turn_rate_max_deg_s = 30.0
+//! standoff_radius_m = 40.0
+//!
+//! [[uavs]]
+//! name = "tlvfg"
+//! law = "tlvfg"
+//! position_m = [100.0, 100.0]
+//! relative_heading_deg = 0.0
+//! speed_m_s = 14.0
+//! turn_rate_max_deg_s = 30.0
+//! standoff_radius_m = 40.0
+//!
+//! [target]
+//! model = "stationary"
+//! position_m = [0.0, 0.0]
+//! "#;
+//! let scenario = standoff_sim::parse_scenario(text, Path::new("example.toml"))?;
+//! let result = standoff_sim::run(&scenario);
+//! let lvfg = result.summary.uavs[0].metrics.asb_m.unwrap();
+//! let tlvfg = result.summary.uavs[1].metrics.asb_m.unwrap();
+//! // Prop. 3: LVFG settles about 6.5 m off a 40 m circle, T+LVFG within 0.65 m.
+//! assert!(tlvfg < 0.7 && lvfg > 6.0);
+//! let json = standoff_sim::summary_json(&result);
+//! assert!(json.contains("\"standoff_rms_m\""));
+//! let csv = standoff_sim::trajectory_csv(&result);
+//! assert_eq!(csv.lines().count(), 1 + 301);
+//! # Ok::<(), standoff_sim::ScenarioError>(())
+//! ```
+
+mod error;
+mod file;
+pub mod limits;
+mod locate;
+mod metrics;
+mod output;
+mod plot;
+mod run;
+mod scenario;
+mod summary;
+mod targets;
+mod trajectory;
+mod validate;
+
+pub use error::{Problem, ScenarioError};
+pub use metrics::Metrics;
+pub use output::write_outputs_atomic;
+pub use plot::{PlotData, UavPath};
+pub use run::run;
+pub use scenario::{Flag, LawKind, MetricsSettings, Scenario, SimSettings, TargetSpec, UavConfig};
+pub use summary::{Summary, UavSummary, summary_json};
+pub use trajectory::{Sample, UavSample, trajectory_csv};
+pub use validate::{load_scenario, parse_scenario};
+
+/// Everything a run produces.
+#[derive(Debug, Clone)]
+#[non_exhaustive]
+pub struct RunResult {
+    /// Summary with the metrics of every UAV.
+    pub summary: Summary,
+    /// The kept samples (every `sim.record_every_steps`-th and the last), in time order.
+    pub trajectory: Vec<Sample>,
+    /// What the trajectory plot shows.
+    pub plot: PlotData,
+}

@@ -1,0 +1,132 @@
+//! The scenario file format: serde types that mirror the TOML text, nothing more.
+//!
+//! Every key is optional here so that validation ([`crate::validate`]) can report every
+//! missing or bad key at once; unknown keys are refused by `deny_unknown_fields`. Keys carry
+//! their unit (`_m`, `_s`, `_m_s`, `_deg`, `_deg_s`). `docs/scenario-format.md` documents each.
+
+use serde::Deserialize;
+
+/// A point or vector in metres, `[x_east, y_north]`.
+pub(crate) type PointFile = [f64; 2];
+
+/// The whole scenario file.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct ScenarioFile {
+    /// Scenario name (default: the file stem).
+    pub name: Option<String>,
+    /// Free text.
+    pub description: Option<String>,
+    /// `[sim]`: time step, duration, planning cycle, seed.
+    pub sim: Option<SimFile>,
+    /// `[wind]`: constant wind.
+    pub wind: Option<WindFile>,
+    /// `[[uavs]]`: one or more UAVs.
+    pub uavs: Option<Vec<UavFile>>,
+    /// `[target]`: the ground target's motion model.
+    pub target: Option<TargetFile>,
+    /// `[metrics]`: steady-state window and orbit tolerance.
+    pub metrics: Option<MetricsFile>,
+    /// `[predictor]`: particle prediction and destination choice.
+    pub predictor: Option<PredictorFile>,
+    /// `[[obstacles]]`: no-fly zones.
+    pub obstacles: Option<Vec<ObstacleFile>>,
+    /// `[sweep]`: Monte Carlo campaign grid, read by `standoff sweep`, ignored by `run`.
+    pub sweep: Option<toml::Table>,
+}
+
+/// `[sim]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct SimFile {
+    pub dt_s: Option<f64>,
+    pub duration_s: Option<f64>,
+    pub planning_cycle_s: Option<f64>,
+    pub seed: Option<i64>,
+    pub record_every_steps: Option<i64>,
+}
+
+/// `[wind]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct WindFile {
+    pub speed_m_s: Option<f64>,
+    pub toward_deg: Option<f64>,
+}
+
+/// One `[[uavs]]` entry.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct UavFile {
+    pub name: Option<String>,
+    pub law: Option<String>,
+    pub position_m: Option<PointFile>,
+    pub heading_deg: Option<f64>,
+    pub relative_heading_deg: Option<f64>,
+    pub speed_m_s: Option<f64>,
+    pub speed_min_m_s: Option<f64>,
+    pub speed_max_m_s: Option<f64>,
+    pub turn_rate_max_deg_s: Option<f64>,
+    pub min_turn_radius_m: Option<f64>,
+    pub standoff_radius_m: Option<f64>,
+    pub direction: Option<String>,
+    pub fov_radius_m: Option<f64>,
+    pub detection_probability: Option<f64>,
+    pub measurement_noise_std_m: Option<f64>,
+}
+
+/// `[target]`: one flat table; which keys apply depends on `model`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct TargetFile {
+    pub model: Option<String>,
+    pub position_m: Option<PointFile>,
+    pub speed_m_s: Option<f64>,
+    pub heading_deg: Option<f64>,
+    pub speed_min_m_s: Option<f64>,
+    pub speed_max_m_s: Option<f64>,
+    pub accel_noise_m_s_per_sqrt_s: Option<f64>,
+    pub points_m: Option<Vec<PointFile>>,
+    pub speeds_m_s: Option<Vec<f64>>,
+    pub times_s: Option<Vec<f64>>,
+    pub map: Option<String>,
+    pub map_reference_lon_lat_deg: Option<PointFile>,
+    pub speed_noise_std_m_s: Option<f64>,
+    pub u_turn_probability: Option<f64>,
+}
+
+/// `[metrics]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct MetricsFile {
+    pub steady_state_from_s: Option<f64>,
+    pub orbit_tolerance_m: Option<f64>,
+}
+
+/// `[predictor]`.
+// Parsed so that the schema is fixed; validation refuses it until the predictor is wired in.
+#[allow(dead_code)]
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct PredictorFile {
+    pub particles: Option<i64>,
+    pub candidates: Option<i64>,
+    pub resample_threshold: Option<f64>,
+    pub initial_position_std_m: Option<f64>,
+    pub motion: Option<String>,
+}
+
+/// One `[[obstacles]]` entry.
+// Parsed so that the schema is fixed; validation refuses it until obstacles are wired in.
+#[allow(dead_code)]
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct ObstacleFile {
+    pub shape: Option<String>,
+    pub center_m: Option<PointFile>,
+    pub radius_m: Option<f64>,
+    pub vertices_m: Option<Vec<PointFile>>,
+    pub half_extents_m: Option<PointFile>,
+    pub rotation_deg: Option<f64>,
+    pub appears_at_s: Option<f64>,
+}

@@ -1,0 +1,244 @@
+//! The fixed-increment time loop of DESIGN.md.
+//!
+//! At each sample `k = 0..=steps` (`t_k = k * dt_s`): the target's true state is read; for
+//! each UAV (independently) the sensor looks (target inside the field-of-view radius, then
+//! detected with the detection probability), the guidance law computes the command from the
+//! target-relative position, the target's velocity and the wind (eq. 9-10), the metrics take
+//! the sample, and, unless `k` is the last sample, the UAV takes the turn-limited
+//! heading-then-move step ([`UavState::step`](standoff_guidance::UavState::step)); then the
+//! target advances by `dt_s`.
+//!
+//! Random streams: the target draws from `Pcg64` seeded with `seed`; UAV `i`'s sensor from
+//! its own stream (`Pcg64::new(seed, 2 i + 1)`), so adding a UAV or changing a detection
+//! probability does not change the target's motion.
+
+use glam::DVec2;
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+use standoff_guidance::{
+    GuidanceCommand, GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, Tvfg,
+};
+use standoff_targets::{TargetModel, TargetState};
+
+use crate::RunResult;
+use crate::metrics::MetricsAcc;
+use crate::plot::{PlotData, UavPath};
+use crate::scenario::{LawKind, Scenario, UavConfig};
+use crate::summary::{Summary, UavSummary};
+use crate::targets::build_target;
+use crate::trajectory::{Sample, UavSample};
+
+/// The guidance law of a UAV.
+fn build_law(cfg: &UavConfig) -> Box<dyn GuidanceLaw> {
+    let (r, dir): (f64, OrbitDirection) = (cfg.standoff_radius_m, cfg.direction);
+    match cfg.law {
+        LawKind::Lvfg => Box::new(Lvfg::new(r, dir)),
+        LawKind::Tvfg => Box::new(Tvfg::new(r, dir)),
+        // tlvfg-plus is refused at validation until it exists; fly T+LVFG if it gets here.
+        LawKind::TLvfg | LawKind::TLvfgPlus => Box::new(TPlusLvfg::new(r, dir)),
+    }
+}
+
+/// One UAV during a run.
+struct UavRun<'a> {
+    cfg: &'a UavConfig,
+    law: Box<dyn GuidanceLaw>,
+    state: standoff_guidance::UavState,
+    rng: Pcg64,
+    acc: MetricsAcc,
+}
+
+/// Runs `scenario` to the end and returns its summary, trajectory and plot data.
+///
+/// Deterministic: the same scenario (and seed) gives the same result, bit for bit. Never
+/// panics and never produces NaN in the summary (non-finite metrics are `None`).
+///
+/// ```
+/// use std::path::Path;
+/// let text = r#"
+/// [sim]
+/// dt_s = 1.0
+/// duration_s = 200.0
+/// [[uavs]]
+/// law = "tlvfg"
+/// position_m = [100.0, 100.0]
+/// relative_heading_deg = 0.0
+/// speed_m_s = 14.0
+/// turn_rate_max_deg_s = 30.0
+/// standoff_radius_m = 30.0
+/// [target]
+/// model = "stationary"
+/// position_m = [0.0, 0.0]
+/// "#;
+/// let scenario = standoff_sim::parse_scenario(text, Path::new("doc.toml")).unwrap();
+/// let result = standoff_sim::run(&scenario);
+/// assert_eq!(result.trajectory.len(), 201);
+/// let m = result.summary.metrics.as_ref().unwrap();
+/// assert!(m.asb_m.unwrap() < 1.0); // T+LVFG holds the 30 m circle closely
+/// ```
+pub fn run(scenario: &Scenario) -> RunResult {
+    let sim = &scenario.sim;
+    let dt_s = sim.dt_s;
+    let wind_vel = scenario.wind_vel;
+    let mut warnings = scenario.warnings.clone();
+    let mut target_rng = Pcg64::seed_from_u64(sim.seed);
+    let mut target: Box<dyn TargetModel> = match build_target(&scenario.target, &mut target_rng) {
+        Ok(t) => t,
+        Err(e) => {
+            // Validation built the same model, so this cannot happen; stay defined anyway.
+            warnings.push(format!("target: {e}; the target stays at its start"));
+            Box::new(Parked(scenario.target.initial_pos()))
+        }
+    };
+    let mut uavs: Vec<UavRun<'_>> = scenario
+        .uavs
+        .iter()
+        .enumerate()
+        .map(|(i, cfg)| UavRun {
+            cfg,
+            law: build_law(cfg),
+            state: cfg.start,
+            rng: Pcg64::new(u128::from(sim.seed), 2 * i as u128 + 1),
+            acc: MetricsAcc::new(
+                cfg.standoff_radius_m,
+                scenario.metrics.orbit_tolerance_m,
+                scenario.metrics.steady_state_from_s,
+                cfg.fov_radius_m,
+            ),
+        })
+        .collect();
+    let every = sim.record_every_steps.max(1);
+    let kept = sim.steps / every + 2;
+    let mut trajectory = Vec::with_capacity(usize::try_from(kept).unwrap_or(0));
+    for k in 0..=sim.steps {
+        let t_s = k as f64 * dt_s;
+        let truth = target.state();
+        let record = k % every == 0 || k == sim.steps;
+        let mut row = Vec::with_capacity(if record { uavs.len() } else { 0 });
+        for u in &mut uavs {
+            let rel_pos = u.state.pos - truth.pos;
+            let range_m = rel_pos.length();
+            let input = GuidanceInput {
+                rel_pos,
+                target_vel: truth.vel,
+                wind_vel,
+                uav: u.state,
+                limits: u.cfg.limits,
+                dt_s,
+            };
+            let cmd: GuidanceCommand = u.law.command(&input);
+            let in_fov = u.acc.sample(t_s, range_m, cmd.feasible);
+            let pd = u.cfg.detection_probability;
+            let detected = in_fov && (pd >= 1.0 || u.rng.random::<f64>() < pd);
+            if record {
+                row.push(UavSample {
+                    pos: u.state.pos,
+                    heading_rad: u.state.heading_rad,
+                    speed_m_s: u.state.speed_m_s,
+                    range_m,
+                    in_fov,
+                    detected,
+                    cmd_heading_rad: cmd.heading_rad,
+                    cmd_speed_m_s: cmd.speed_m_s,
+                    feasible: cmd.feasible,
+                    reference_pos: truth.pos,
+                });
+            }
+            if k < sim.steps {
+                let before = u.state.pos;
+                u.state.step(&cmd, &u.cfg.limits, wind_vel, dt_s);
+                u.acc.moved((u.state.pos - before).length());
+            }
+        }
+        if record {
+            trajectory.push(Sample {
+                t_s,
+                target_pos: truth.pos,
+                target_vel: truth.vel,
+                uavs: row,
+            });
+        }
+        if k < sim.steps {
+            target.advance(dt_s, &mut target_rng);
+        }
+    }
+    finish(scenario, warnings, &uavs, trajectory)
+}
+
+/// A target that stays where it is: the fallback if a model cannot be built.
+#[derive(Debug)]
+struct Parked(DVec2);
+
+impl TargetModel for Parked {
+    fn state(&self) -> TargetState {
+        TargetState {
+            pos: self.0,
+            vel: DVec2::ZERO,
+        }
+    }
+
+    fn advance(&mut self, _dt_s: f64, _rng: &mut Pcg64) {}
+}
+
+fn finish(
+    scenario: &Scenario,
+    warnings: Vec<String>,
+    uavs: &[UavRun<'_>],
+    trajectory: Vec<Sample>,
+) -> RunResult {
+    let sim = &scenario.sim;
+    let uav_summaries: Vec<UavSummary> = uavs
+        .iter()
+        .map(|u| UavSummary {
+            name: u.cfg.name.clone(),
+            law: u.cfg.law.key().to_owned(),
+            standoff_radius_m: u.cfg.standoff_radius_m,
+            flags: u.cfg.flags.clone(),
+            metrics: u.acc.finish(),
+        })
+        .collect();
+    let summary = Summary {
+        name: scenario.name.clone(),
+        steps: sim.steps,
+        duration_s: sim.duration_s(),
+        dt_s: sim.dt_s,
+        seed: sim.seed,
+        target_model: scenario.target.model_key().to_owned(),
+        flags: scenario.flags(),
+        warnings,
+        metrics: (uav_summaries.len() == 1).then(|| uav_summaries[0].metrics.clone()),
+        uavs: uav_summaries,
+    };
+    let target_end = trajectory.last().map_or(DVec2::ZERO, |s| s.target_pos);
+    let plot = PlotData {
+        title: scenario.name.clone(),
+        uav_paths: uavs
+            .iter()
+            .enumerate()
+            .map(|(i, u)| UavPath {
+                name: u.cfg.name.clone(),
+                law: u.cfg.law.key().to_owned(),
+                points: trajectory
+                    .iter()
+                    .filter_map(|s| s.uavs.get(i).map(|x| x.pos))
+                    .collect(),
+                standoff_circle: standoff_geometry::Circle::new(
+                    target_end,
+                    u.cfg.standoff_radius_m,
+                ),
+                fov_radius_m: u.cfg.fov_radius_m,
+            })
+            .collect(),
+        target_path: trajectory.iter().map(|s| s.target_pos).collect(),
+        roads: scenario
+            .target
+            .road_network()
+            .map(|n| n.segments().collect())
+            .unwrap_or_default(),
+    };
+    RunResult {
+        summary,
+        trajectory,
+        plot,
+    }
+}

@@ -1,0 +1,301 @@
+//! Validated scenario types: what [`crate::run`] runs, built only by validation.
+//!
+//! The types here hold checked values in SI units (m, s, rad). They are made by
+//! [`crate::parse_scenario`] / [`crate::load_scenario`] from the file format and cannot be
+//! built by hand outside this crate (`#[non_exhaustive]`); [`Scenario`] hands them out
+//! read-only, so a `Scenario` always satisfies its checks.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use glam::DVec2;
+use serde::Serialize;
+use standoff_guidance::{OrbitDirection, UavLimits, UavState};
+use standoff_targets::{RoadMotion, RoadNetwork};
+
+/// Which guidance law a UAV flies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum LawKind {
+    /// Lyapunov vector field guidance (eq. 3-4), key `lvfg`.
+    Lvfg,
+    /// Tangent vector field guidance (eq. 5-7), key `tvfg`.
+    Tvfg,
+    /// The paper's hybrid T+LVFG (section 2.3), key `tlvfg`.
+    TLvfg,
+    /// T+LVFG with speed control and feasibility handling (issue 9), key `tlvfg-plus`.
+    TLvfgPlus,
+}
+
+impl LawKind {
+    /// All laws, in the order the docs list them.
+    pub const ALL: [LawKind; 4] = [Self::Lvfg, Self::Tvfg, Self::TLvfg, Self::TLvfgPlus];
+
+    /// The scenario-file key of the law: `lvfg`, `tvfg`, `tlvfg`, `tlvfg-plus`.
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::Lvfg => "lvfg",
+            Self::Tvfg => "tvfg",
+            Self::TLvfg => "tlvfg",
+            Self::TLvfgPlus => "tlvfg-plus",
+        }
+    }
+
+    /// The law for a scenario-file key, `None` for an unknown key.
+    pub fn from_key(key: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|l| l.key() == key)
+    }
+}
+
+/// A condition that lets a scenario run but makes its result physically doubtful.
+///
+/// Serialises as its snake-case name (e.g. `"wind_at_or_above_airspeed"`), the form the
+/// summary's `flags` lists use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum Flag {
+    /// The standoff radius is below the UAV's minimum turn radius at its nominal speed
+    /// (`R < V / turn_rate_limit(V)`): the orbit cannot be flown exactly.
+    StandoffRadiusBelowTurnRadius,
+    /// The wind speed is at or above the UAV's maximum airspeed: the UAV cannot hold its
+    /// position against the wind.
+    WindAtOrAboveAirspeed,
+}
+
+impl Flag {
+    /// The snake-case name used in summaries.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::StandoffRadiusBelowTurnRadius => "standoff_radius_below_turn_radius",
+            Self::WindAtOrAboveAirspeed => "wind_at_or_above_airspeed",
+        }
+    }
+}
+
+/// `[sim]`: the fixed-increment time advance.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct SimSettings {
+    /// Sample period (s), > 0.
+    pub dt_s: f64,
+    /// Number of steps; the run records `steps + 1` samples, `t = k * dt_s`.
+    pub steps: u64,
+    /// Planning runs every this many steps (>= 1): `planning_cycle_s / dt_s`.
+    pub planning_every_steps: u64,
+    /// Seed of every random stream of the run.
+    pub seed: u64,
+    /// The trajectory keeps every this many samples (>= 1; the last sample is always kept).
+    pub record_every_steps: u64,
+}
+
+impl SimSettings {
+    /// Simulated time (s): `steps * dt_s`.
+    pub fn duration_s(&self) -> f64 {
+        self.steps as f64 * self.dt_s
+    }
+}
+
+/// One UAV of `[[uavs]]`.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct UavConfig {
+    /// Name (unique within the scenario).
+    pub name: String,
+    /// Guidance law.
+    pub law: LawKind,
+    /// Orbit direction about the target.
+    pub direction: OrbitDirection,
+    /// State at t = 0 (heading in rad, speed in m/s).
+    pub start: UavState,
+    /// Speed and turn limits.
+    pub limits: UavLimits,
+    /// Standoff (orbit) radius R (m).
+    pub standoff_radius_m: f64,
+    /// Sensor field-of-view radius on the ground (m).
+    pub fov_radius_m: f64,
+    /// Probability of detecting the target when it is inside the field of view, in [0, 1].
+    pub detection_probability: f64,
+    /// Standard deviation of the measured target position per axis (m), >= 0.
+    pub measurement_noise_std_m: f64,
+    /// Doubtful conditions found at validation.
+    pub flags: Vec<Flag>,
+}
+
+/// `[target]`: the ground target's motion model and its parameters (SI units).
+#[derive(Debug, Clone)]
+#[non_exhaustive]
+pub enum TargetSpec {
+    /// A target that does not move.
+    Stationary {
+        /// Position (m).
+        pos: DVec2,
+    },
+    /// Constant velocity.
+    ConstantVelocity {
+        /// Initial position (m).
+        pos: DVec2,
+        /// Speed (m/s).
+        speed_m_s: f64,
+        /// Heading (rad, CCW from east).
+        heading_rad: f64,
+    },
+    /// Nearly constant velocity (white-noise acceleration), speed capped.
+    NearlyConstantVelocity {
+        /// Initial position (m).
+        pos: DVec2,
+        /// Initial speed (m/s).
+        speed_m_s: f64,
+        /// Initial heading (rad).
+        heading_rad: f64,
+        /// Speed cap (m/s).
+        speed_max_m_s: f64,
+        /// Acceleration noise per axis ((m/s)/sqrt(s)), as in standoff-targets.
+        accel_noise_m_s_per_sqrt_s: f64,
+    },
+    /// Straight legs between waypoints, one speed per leg; stops at the last point.
+    SpeedWaypoints {
+        /// Waypoints (m), at least two.
+        points: Vec<DVec2>,
+        /// Speed on each leg (m/s), one fewer than the points.
+        speeds_m_s: Vec<f64>,
+    },
+    /// Reaches waypoint i at time `times_s[i]`; stops at the last point.
+    TimedWaypoints {
+        /// Waypoints (m), at least two.
+        points: Vec<DVec2>,
+        /// Arrival times (s), one per point, increasing.
+        times_s: Vec<f64>,
+    },
+    /// Random motion on a road network.
+    Road {
+        /// The road network (loaded from `map_path`).
+        network: Arc<RoadNetwork>,
+        /// The map file, as resolved against the scenario's folder.
+        map_path: PathBuf,
+        /// Start position (m), snapped to the nearest road.
+        start: DVec2,
+        /// Speed range, noise and U-turn probability.
+        motion: RoadMotion,
+    },
+}
+
+impl TargetSpec {
+    /// The model's scenario-file key (`stationary`, `constant-velocity`, `ncv`,
+    /// `speed-waypoints`, `timed-waypoints`, `road`).
+    pub fn model_key(&self) -> &'static str {
+        match self {
+            Self::Stationary { .. } => "stationary",
+            Self::ConstantVelocity { .. } => "constant-velocity",
+            Self::NearlyConstantVelocity { .. } => "ncv",
+            Self::SpeedWaypoints { .. } => "speed-waypoints",
+            Self::TimedWaypoints { .. } => "timed-waypoints",
+            Self::Road { .. } => "road",
+        }
+    }
+
+    /// The position at t = 0 (m) as given (a road start before snapping).
+    pub fn initial_pos(&self) -> DVec2 {
+        match self {
+            Self::Stationary { pos }
+            | Self::ConstantVelocity { pos, .. }
+            | Self::NearlyConstantVelocity { pos, .. } => *pos,
+            Self::SpeedWaypoints { points, .. } | Self::TimedWaypoints { points, .. } => {
+                points.first().copied().unwrap_or(DVec2::ZERO)
+            }
+            Self::Road { start, .. } => *start,
+        }
+    }
+
+    /// The road network, for a road target.
+    pub fn road_network(&self) -> Option<&Arc<RoadNetwork>> {
+        match self {
+            Self::Road { network, .. } => Some(network),
+            _ => None,
+        }
+    }
+}
+
+/// `[metrics]`.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct MetricsSettings {
+    /// Start of the steady-state window (s); the window runs to the end.
+    pub steady_state_from_s: f64,
+    /// Orbit tolerance (m): the orbit is reached at the first sample with `|r - R| <=` this.
+    pub orbit_tolerance_m: f64,
+}
+
+/// A validated scenario, ready for [`crate::run`].
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    /// Scenario name (the file's `name`, default the file stem).
+    pub name: String,
+    /// Warnings found at validation (physically doubtful but runnable input), one sentence
+    /// each, naming the key. The CLI prints them on stderr; the summary repeats them.
+    pub warnings: Vec<String>,
+    pub(crate) description: Option<String>,
+    pub(crate) source: PathBuf,
+    pub(crate) sim: SimSettings,
+    pub(crate) wind_vel: DVec2,
+    pub(crate) uavs: Vec<UavConfig>,
+    pub(crate) target: TargetSpec,
+    pub(crate) metrics: MetricsSettings,
+    pub(crate) sweep: Option<toml::Table>,
+}
+
+impl Scenario {
+    /// The scenario file this was read from (as the caller named it).
+    pub fn source(&self) -> &Path {
+        &self.source
+    }
+
+    /// The file's `description`, if any.
+    pub fn description(&self) -> Option<&str> {
+        self.description.as_deref()
+    }
+
+    /// Time step, duration, planning cycle and seed.
+    pub fn sim(&self) -> &SimSettings {
+        &self.sim
+    }
+
+    /// The constant wind velocity (m/s, world frame: the direction the air moves toward).
+    pub fn wind_vel(&self) -> DVec2 {
+        self.wind_vel
+    }
+
+    /// The UAVs, in file order (at least one).
+    pub fn uavs(&self) -> &[UavConfig] {
+        &self.uavs
+    }
+
+    /// The target model.
+    pub fn target(&self) -> &TargetSpec {
+        &self.target
+    }
+
+    /// Metric settings.
+    pub fn metrics(&self) -> &MetricsSettings {
+        &self.metrics
+    }
+
+    /// The raw `[sweep]` table (for `standoff sweep`), if the file has one.
+    pub fn sweep(&self) -> Option<&toml::Table> {
+        self.sweep.as_ref()
+    }
+
+    /// The same scenario with another seed (every seed is valid).
+    pub fn with_seed(mut self, seed: u64) -> Self {
+        self.sim.seed = seed;
+        self
+    }
+
+    /// All flags of all UAVs, sorted, without repeats.
+    pub fn flags(&self) -> Vec<Flag> {
+        let mut flags: Vec<Flag> = self.uavs.iter().flat_map(|u| u.flags.clone()).collect();
+        flags.sort();
+        flags.dedup();
+        flags
+    }
+}

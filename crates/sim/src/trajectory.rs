@@ -1,0 +1,143 @@
+//! Trajectory samples and their CSV form (`trajectory.csv`).
+
+use std::fmt::Write as _;
+
+use glam::DVec2;
+
+use crate::RunResult;
+
+/// One UAV at one sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub struct UavSample {
+    /// Position (m).
+    pub pos: DVec2,
+    /// Heading (rad, CCW from east, in (-pi, pi]).
+    pub heading_rad: f64,
+    /// Airspeed (m/s).
+    pub speed_m_s: f64,
+    /// Distance to the true target (m).
+    pub range_m: f64,
+    /// The target is inside the field-of-view radius.
+    pub in_fov: bool,
+    /// The sensor detected the target (inside the field of view and drawn with the detection
+    /// probability).
+    pub detected: bool,
+    /// Heading the guidance law commanded at this sample (rad); the UAV turns toward it
+    /// during the next step.
+    pub cmd_heading_rad: f64,
+    /// Airspeed the guidance law commanded (m/s).
+    pub cmd_speed_m_s: f64,
+    /// The law could hold its field direction (the wind triangle had a solution).
+    pub feasible: bool,
+    /// The point the law orbits (the true target position in this build).
+    pub reference_pos: DVec2,
+}
+
+/// One sample of a run: the time, the target and every UAV.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct Sample {
+    /// Time `t = k * dt_s` (s).
+    pub t_s: f64,
+    /// True target position (m).
+    pub target_pos: DVec2,
+    /// True target velocity (m/s).
+    pub target_vel: DVec2,
+    /// The UAVs, in scenario order.
+    pub uavs: Vec<UavSample>,
+}
+
+/// Fixed-point rendering with 6 decimals; an empty field for a non-finite value; values that
+/// round to zero print as `0.000000` (never `-0.000000`).
+fn num(out: &mut String, v: f64) {
+    if v.is_finite() {
+        let v = if v.abs() < 5e-7 { 0.0 } else { v };
+        let _ = write!(out, "{v:.6}");
+    }
+}
+
+/// The trajectory as CSV: a header, then one row per kept sample.
+///
+/// Columns: `t_s, target_x_m, target_y_m, target_vx_m_s, target_vy_m_s`, then for each UAV
+/// `i` (scenario order, 0-based) `uav{i}_x_m, uav{i}_y_m, uav{i}_heading_deg,
+/// uav{i}_speed_m_s, uav{i}_range_m, uav{i}_in_fov, uav{i}_detected,
+/// uav{i}_cmd_heading_deg, uav{i}_feasible, uav{i}_ref_x_m, uav{i}_ref_y_m`. Numbers have 6
+/// decimals, flags are `0`/`1`, line ends are `\n`. Deterministic: the same result gives
+/// the same bytes.
+pub fn trajectory_csv(result: &RunResult) -> String {
+    let n_uavs = result.trajectory.first().map_or(0, |s| s.uavs.len());
+    let mut out = String::with_capacity(64 + result.trajectory.len() * (48 + 110 * n_uavs));
+    out.push_str("t_s,target_x_m,target_y_m,target_vx_m_s,target_vy_m_s");
+    for i in 0..n_uavs {
+        for col in [
+            "x_m",
+            "y_m",
+            "heading_deg",
+            "speed_m_s",
+            "range_m",
+            "in_fov",
+            "detected",
+            "cmd_heading_deg",
+            "feasible",
+            "ref_x_m",
+            "ref_y_m",
+        ] {
+            let _ = write!(out, ",uav{i}_{col}");
+        }
+    }
+    out.push('\n');
+    for s in &result.trajectory {
+        num(&mut out, s.t_s);
+        for v in [
+            s.target_pos.x,
+            s.target_pos.y,
+            s.target_vel.x,
+            s.target_vel.y,
+        ] {
+            out.push(',');
+            num(&mut out, v);
+        }
+        for u in s.uavs.iter().take(n_uavs) {
+            for v in [
+                u.pos.x,
+                u.pos.y,
+                u.heading_rad.to_degrees(),
+                u.speed_m_s,
+                u.range_m,
+            ] {
+                out.push(',');
+                num(&mut out, v);
+            }
+            out.push_str(if u.in_fov { ",1" } else { ",0" });
+            out.push_str(if u.detected { ",1" } else { ",0" });
+            out.push(',');
+            num(&mut out, u.cmd_heading_rad.to_degrees());
+            out.push_str(if u.feasible { ",1" } else { ",0" });
+            for v in [u.reference_pos.x, u.reference_pos.y] {
+                out.push(',');
+                num(&mut out, v);
+            }
+        }
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn number_format_is_fixed_and_drops_non_finite() {
+        let mut s = String::new();
+        num(&mut s, -0.0);
+        s.push('|');
+        num(&mut s, f64::NAN);
+        s.push('|');
+        num(&mut s, 1.0 / 3.0);
+        s.push('|');
+        num(&mut s, -1e-9);
+        assert_eq!(s, "0.000000||0.333333|0.000000");
+    }
+}
