@@ -99,7 +99,6 @@
 
 mod constant_velocity;
 mod error;
-mod geom;
 mod model;
 mod ncv;
 pub mod paper;

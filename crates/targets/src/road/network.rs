@@ -6,8 +6,8 @@ use glam::DVec2;
 use petgraph::unionfind::UnionFind;
 use rand::Rng;
 use rand_pcg::Pcg64;
+use standoff_geometry::{segment_closest_param, segment_point_distance};
 
-use crate::geom::closest_on_segment;
 use crate::{TargetError, validate};
 
 /// Road segments must be longer than this, m.
@@ -467,15 +467,16 @@ impl RoadNetwork {
                 offset_m: 0.0,
             };
         }
-        let mut best = (f64::INFINITY, 0, 0.0);
+        let mut best = (f64::INFINITY, 0);
         for (k, e) in self.edges.iter().enumerate() {
-            let (s, d2) = closest_on_segment(self.nodes[e.a], self.nodes[e.b], p);
-            if d2 < best.0 {
-                best = (d2, k, s);
+            let d = segment_point_distance(self.nodes[e.a], self.nodes[e.b], p);
+            if d < best.0 {
+                best = (d, k);
             }
         }
-        let (_, k, s) = best;
+        let k = best.1;
         let e = &self.edges[k];
+        let s = segment_closest_param(self.nodes[e.a], self.nodes[e.b], p);
         let along_a_to_b = s * e.length_m;
         let forward = e.forward.map(|l| RoadPosition {
             lane: l,
