@@ -1,0 +1,114 @@
+//! Command-line definitions (clap derive): `run`, `validate`, `figures`.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+
+/// Fixed-wing UAV standoff tracking of ground targets (T+LVFG guidance).
+///
+/// Scenario files are TOML; every key carries its unit in its name (`dt_s`, `speed_m_s`,
+/// `heading_deg`, `turn_rate_max_deg_s`, `standoff_radius_m`, `fov_radius_m`); see
+/// docs/scenario-format.md. Positions are metres east (x) and north (y); headings are
+/// degrees counter-clockwise from east.
+///
+/// Exit status: 0 success, 2 bad input (usage error, unreadable or invalid scenario),
+/// 1 any other failure.
+#[derive(Debug, Parser)]
+#[command(
+    name = "standoff",
+    version,
+    about,
+    long_about,
+    propagate_version = true
+)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run a scenario and print its metrics or write its outputs.
+    ///
+    /// Without --out and --json, prints a human summary per UAV: average steady-state bias
+    /// and RMS of |r - R| (m), time (s) and distance (m) to the orbit, efficiency D_x / d,
+    /// share of samples with the target in the field of view, distance flown (m).
+    Run(RunArgs),
+    /// Check a scenario file and report every problem found (nothing is simulated).
+    Validate(ValidateArgs),
+    /// Regenerate the paper's figures (SVG + CSV of the plotted data per figure).
+    Figures(FiguresArgs),
+}
+
+/// Arguments of `standoff run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// Scenario file (TOML). Relative map paths inside it are resolved from its folder.
+    pub scenario: PathBuf,
+    /// Write trajectory.csv (one row per sample: t_s, UAV x_m/y_m/heading_deg/speed_m_s,
+    /// target x_m/y_m, in_fov, ...), summary.json and trajectory.svg into DIR (created if
+    /// missing; files replaced atomically).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print the summary as one JSON object on stdout (metrics in SI units: m, s).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `standoff validate`.
+#[derive(Debug, Args)]
+pub struct ValidateArgs {
+    /// Scenario file (TOML).
+    pub scenario: PathBuf,
+}
+
+/// Arguments of `standoff figures`.
+#[derive(Debug, Args)]
+pub struct FiguresArgs {
+    /// Output folder for the SVG and CSV files (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "docs/figures")]
+    pub out: PathBuf,
+    /// Only this figure, e.g. fig07 (fig02, fig03, fig05, fig06, fig07, fig08, fig11..fig15).
+    #[arg(long, value_name = "ID")]
+    pub only: Option<String>,
+    /// Folder holding the scenario files the trajectory figures run.
+    #[arg(long, value_name = "DIR", default_value = "scenarios")]
+    pub scenarios: PathBuf,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn cli_definition_is_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn usage_errors_exit_with_two() {
+        let e = Cli::try_parse_from(["standoff", "run"]).unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+        let e = Cli::try_parse_from(["standoff", "fly"]).unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+        let e = Cli::try_parse_from(["standoff", "--help"]).unwrap_err();
+        assert_eq!(e.exit_code(), 0);
+    }
+
+    #[test]
+    fn run_flags_parse() {
+        let cli =
+            Cli::try_parse_from(["standoff", "run", "a.toml", "--out", "o", "--json"]).unwrap();
+        match cli.command {
+            Command::Run(a) => {
+                assert_eq!(a.scenario, PathBuf::from("a.toml"));
+                assert_eq!(a.out, Some(PathBuf::from("o")));
+                assert!(a.json);
+            }
+            other => panic!("parsed as {other:?}"),
+        }
+    }
+}

@@ -1,0 +1,149 @@
+//! `standoff run SCENARIO [--out DIR] [--json]`: simulate and report.
+
+use std::fmt::Write as _;
+
+use serde_json::Value;
+
+use crate::cli::RunArgs;
+use crate::error::CliError;
+use crate::output::print_stdout;
+use crate::plot::trajectory::render_svg;
+
+/// Runs the scenario. `--out` writes trajectory.csv, summary.json and trajectory.svg
+/// atomically (everything is rendered in memory first, so a failure leaves no file);
+/// `--json` prints the summary object on stdout; neither prints a human summary.
+pub fn run(args: &RunArgs) -> Result<(), CliError> {
+    let scenario = super::load(&args.scenario)?;
+    let result = standoff_sim::run(&scenario);
+    let json = standoff_sim::summary_json(&result);
+    if let Some(dir) = &args.out {
+        let csv = standoff_sim::trajectory_csv(&result);
+        let svg = render_svg(&crate::simplot::trajectory_plot(&scenario, &result))?;
+        let files: [(&str, &[u8]); 3] = [
+            ("trajectory.csv", csv.as_bytes()),
+            ("summary.json", json.as_bytes()),
+            ("trajectory.svg", svg.as_bytes()),
+        ];
+        standoff_sim::write_outputs_atomic(dir, &files).map_err(|e| {
+            CliError::Failure(format!("{}: cannot write the outputs: {e}", dir.display()))
+        })?;
+    }
+    if args.json {
+        let mut text = json;
+        if !text.ends_with('\n') {
+            text.push('\n');
+        }
+        print_stdout(&text)
+    } else if let Some(dir) = &args.out {
+        print_stdout(&format!(
+            "wrote {0}/trajectory.csv, {0}/summary.json, {0}/trajectory.svg\n",
+            dir.display()
+        ))
+    } else {
+        let value: Value = serde_json::from_str(&json)
+            .map_err(|e| CliError::Failure(format!("internal error: summary is not JSON: {e}")))?;
+        print_stdout(&human_summary(&value))
+    }
+}
+
+/// A human-readable rendering of the JSON summary: name, steps, duration, then one block of
+/// metrics per UAV (keys carry their unit suffix; null prints as "n/a"), then any flags.
+pub fn human_summary(summary: &Value) -> String {
+    let mut s = String::new();
+    let name = summary
+        .get("name")
+        .and_then(Value::as_str)
+        .unwrap_or("(unnamed)");
+    let _ = write!(s, "scenario {name}");
+    if let Some(steps) = summary.get("steps") {
+        let _ = write!(s, ": {steps} steps");
+    }
+    if let Some(d) = summary.get("duration_s") {
+        let _ = write!(s, ", {} s simulated", fmt_value(d));
+    }
+    s.push('\n');
+    let (blocks, named): (Vec<&Value>, bool) = match summary.get("uavs").and_then(Value::as_array) {
+        Some(uavs) => (uavs.iter().collect(), true),
+        None => (vec![summary], false),
+    };
+    for (i, block) in blocks.iter().enumerate() {
+        let name = block.get("name").and_then(Value::as_str).filter(|_| named);
+        let title = name.map_or_else(
+            || format!("UAV {}", i + 1),
+            |n| format!("UAV {} ({n})", i + 1),
+        );
+        let _ = writeln!(s, "{title}:");
+        for key in ["law", "direction", "standoff_radius_m", "flags"] {
+            if let Some(v) = block.get(key) {
+                let _ = writeln!(s, "  {key:<28} {}", fmt_value(v));
+            }
+        }
+        if let Some(Value::Object(m)) = block.get("metrics") {
+            for (k, v) in m {
+                let _ = writeln!(s, "  {k:<28} {}", fmt_value(v));
+            }
+        }
+    }
+    if let Some(Value::Array(items)) = summary.get("warnings") {
+        for item in items {
+            let _ = writeln!(s, "warning: {}", fmt_value(item));
+        }
+    }
+    s
+}
+
+/// A JSON value as plain text: numbers to 4 decimals (trailing zeros trimmed), strings
+/// unquoted, null as "n/a".
+fn fmt_value(v: &Value) -> String {
+    match v {
+        Value::Null => "n/a".into(),
+        Value::String(t) => t.clone(),
+        Value::Array(items) if items.is_empty() => "none".into(),
+        Value::Array(items) => items.iter().map(fmt_value).collect::<Vec<_>>().join(", "),
+        Value::Number(n) => match (n.as_i64(), n.as_f64()) {
+            (Some(i), _) => i.to_string(),
+            (None, Some(f)) => {
+                let t = format!("{f:.4}");
+                let t = t.trim_end_matches('0').trim_end_matches('.');
+                if t == "-0" { "0".into() } else { t.into() }
+            }
+            _ => n.to_string(),
+        },
+        other => other.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn human_summary_lists_metrics_and_nulls() {
+        let v = json!({"name": "x", "steps": 3, "duration_s": 3.0,
+            "metrics": {"asb_m": 6.54512, "time_to_orbit_s": null}});
+        let s = human_summary(&v);
+        assert!(s.starts_with("scenario x: 3 steps, 3 s simulated\n"), "{s}");
+        assert!(
+            s.contains("asb_m") && s.contains("6.5451") && s.contains("n/a"),
+            "{s}"
+        );
+    }
+
+    #[test]
+    fn human_summary_handles_several_uavs_and_garbage() {
+        let v = json!({"name": "y", "uavs": [{"name": "a", "flags": [], "metrics": {"a_m": 1}},
+            {"name": "b", "flags": ["x", "y"], "metrics": {"a_m": 2}}]});
+        let s = human_summary(&v);
+        assert!(s.contains("UAV 1 (a):") && s.contains("UAV 2 (b):"), "{s}");
+        assert!(s.contains("none") && s.contains("x, y"), "{s}");
+        assert!(human_summary(&json!(null)).starts_with("scenario (unnamed)"));
+    }
+
+    #[test]
+    fn numbers_are_trimmed() {
+        assert_eq!(fmt_value(&json!(2.5)), "2.5");
+        assert_eq!(fmt_value(&json!(-0.00001)), "0");
+        assert_eq!(fmt_value(&json!(7)), "7");
+    }
+}

@@ -1,0 +1,320 @@
+//! Trajectory plots: UAV and target paths, standoff circles, roads and obstacles, in metres
+//! with equal aspect ratio (one or several panels per SVG).
+
+use glam::DVec2;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::{Bounds, FONT, PlotError, circle_points, color, equal_aspect_ranges, plot_err};
+
+/// One UAV's flown path.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UavTrack {
+    /// Legend label, e.g. `"UAV 1 (T+LVFG)"`.
+    pub label: String,
+    /// Positions (east, north) in metres, one per sample.
+    pub path_m: Vec<DVec2>,
+    /// Standoff radius in metres, drawn about the target's final position.
+    pub standoff_radius_m: f64,
+}
+
+/// Everything one trajectory panel shows.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TrajectoryPlot {
+    /// Panel title.
+    pub title: String,
+    /// UAV paths, one colour each.
+    pub uavs: Vec<UavTrack>,
+    /// True target positions in metres, one per sample.
+    pub target_m: Vec<DVec2>,
+    /// Estimated target positions (e.g. particle mean), if any.
+    pub estimate_m: Vec<DVec2>,
+    /// Road segments for the background.
+    pub roads_m: Vec<(DVec2, DVec2)>,
+    /// Obstacle bounding circles (centre, radius in m).
+    pub obstacles_m: Vec<(DVec2, f64)>,
+}
+
+impl TrajectoryPlot {
+    /// Box holding everything drawn (roads only where they are near the flight, so a large
+    /// map does not shrink the tracks to a dot).
+    pub fn bounds(&self) -> Bounds {
+        let mut b = Bounds::new();
+        for u in &self.uavs {
+            u.path_m.iter().for_each(|p| b.add(*p));
+            if let Some(end) = self.target_m.last() {
+                b.add_disc(*end, u.standoff_radius_m);
+            }
+        }
+        self.target_m.iter().for_each(|p| b.add(*p));
+        self.estimate_m.iter().for_each(|p| b.add(*p));
+        for (c, r) in &self.obstacles_m {
+            b.add_disc(*c, *r);
+        }
+        if b.is_empty() {
+            for (a, c) in &self.roads_m {
+                b.add(*a);
+                b.add(*c);
+            }
+        }
+        super::legend_headroom(&mut b, 2 + self.uavs.len());
+        b
+    }
+}
+
+/// The finite points of `path` as plotters coordinates (non-finite samples are skipped).
+fn finite_xy(path: &[DVec2]) -> Vec<(f64, f64)> {
+    path.iter()
+        .filter(|p| p.is_finite())
+        .map(|p| (p.x, p.y))
+        .collect()
+}
+
+/// Pixel sizes of a panel's frame.
+const MARGIN_PX: u32 = 12;
+const X_LABEL_PX: u32 = 42;
+const Y_LABEL_PX: u32 = 58;
+
+/// Draws one trajectory panel into `area` (title, axes in metres with equal aspect ratio,
+/// paths, start markers, final standoff circles, legend). Empty paths draw an empty frame.
+pub fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    plot: &TrajectoryPlot,
+) -> Result<(), PlotError> {
+    let area = area.titled(&plot.title, (FONT, 18)).map_err(plot_err)?;
+    let (w, h) = area.dim_in_pixel();
+    let px_w = w.saturating_sub(2 * MARGIN_PX + Y_LABEL_PX);
+    let px_h = h.saturating_sub(2 * MARGIN_PX + X_LABEL_PX);
+    let (xr, yr) = equal_aspect_ranges(&plot.bounds(), px_w, px_h);
+    let (x_lo, x_hi) = (xr.start, xr.end);
+    let (y_lo, y_hi) = (yr.start, yr.end);
+    let mut chart = ChartBuilder::on(&area)
+        .margin(MARGIN_PX)
+        .x_label_area_size(X_LABEL_PX)
+        .y_label_area_size(Y_LABEL_PX)
+        .build_cartesian_2d(xr, yr)
+        .map_err(plot_err)?;
+    chart
+        .configure_mesh()
+        .x_desc("east x (m)")
+        .y_desc("north y (m)")
+        .x_label_formatter(&|v| super::fmt_tick(*v))
+        .y_label_formatter(&|v| super::fmt_tick(*v))
+        .label_style((FONT, 12))
+        .axis_desc_style((FONT, 14))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(plot_err)?;
+
+    let inside = |p: &DVec2| p.x >= x_lo && p.x <= x_hi && p.y >= y_lo && p.y <= y_hi;
+    let grey = RGBColor(190, 190, 190);
+    let roads: Vec<_> = plot
+        .roads_m
+        .iter()
+        .filter(|(a, b)| inside(a) || inside(b))
+        .map(|(a, b)| PathElement::new(vec![(a.x, a.y), (b.x, b.y)], grey.stroke_width(2)))
+        .collect();
+    if !roads.is_empty() {
+        chart
+            .draw_series(roads)
+            .map_err(plot_err)?
+            .label("road")
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], grey.stroke_width(2))
+            });
+    }
+    if !plot.obstacles_m.is_empty() {
+        let fill = RGBColor(120, 120, 120).mix(0.35);
+        chart
+            .draw_series(
+                plot.obstacles_m
+                    .iter()
+                    .map(|(c, r)| Polygon::new(circle_points(*c, *r, 96), fill.filled())),
+            )
+            .map_err(plot_err)?
+            .label("obstacle")
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], fill.filled()));
+    }
+    if !plot.target_m.is_empty() {
+        chart
+            .draw_series(LineSeries::new(
+                finite_xy(&plot.target_m),
+                BLACK.stroke_width(2),
+            ))
+            .map_err(plot_err)?
+            .label("target")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK.stroke_width(2)));
+        if let Some(s) = plot.target_m.first().filter(|p| p.is_finite()) {
+            chart
+                .draw_series(std::iter::once(Cross::new(
+                    (s.x, s.y),
+                    6,
+                    BLACK.stroke_width(2),
+                )))
+                .map_err(plot_err)?;
+        }
+    }
+    if !plot.estimate_m.is_empty() {
+        let est = RGBColor(110, 110, 110);
+        chart
+            .draw_series(DashedLineSeries::new(
+                finite_xy(&plot.estimate_m),
+                4,
+                4,
+                est.stroke_width(1),
+            ))
+            .map_err(plot_err)?
+            .label("target estimate")
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], est.stroke_width(1)));
+    }
+    for (i, u) in plot.uavs.iter().enumerate() {
+        let c = color(i);
+        chart
+            .draw_series(LineSeries::new(finite_xy(&u.path_m), c.stroke_width(2)))
+            .map_err(plot_err)?
+            .label(u.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+        if let Some(s) = u.path_m.first().filter(|p| p.is_finite()) {
+            chart
+                .draw_series(std::iter::once(Circle::new((s.x, s.y), 5, c.filled())))
+                .map_err(plot_err)?;
+        }
+    }
+    // Standoff circles about the target's final position, one per distinct radius.
+    if let Some(end) = plot.target_m.last().filter(|p| p.is_finite()) {
+        let mut radii: Vec<f64> = plot
+            .uavs
+            .iter()
+            .map(|u| u.standoff_radius_m)
+            .filter(|r| r.is_finite() && *r > 0.0)
+            .collect();
+        radii.sort_by(f64::total_cmp);
+        radii.dedup();
+        for (k, r) in radii.iter().enumerate() {
+            let series = chart
+                .draw_series(DashedLineSeries::new(
+                    circle_points(*end, *r, 180),
+                    6,
+                    4,
+                    BLACK.stroke_width(1),
+                ))
+                .map_err(plot_err)?;
+            if k == 0 {
+                series.label("standoff circle (at end)").legend(|(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], BLACK.stroke_width(1))
+                });
+            }
+        }
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font((FONT, 12))
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(150, 150, 150))
+        .draw()
+        .map_err(plot_err)?;
+    Ok(())
+}
+
+/// Renders panels into one SVG string laid out on a grid of `cols` columns, each panel
+/// `panel_px` pixels square. An empty panel list gives a blank SVG of one panel.
+pub fn render_panels_svg(
+    panels: &[TrajectoryPlot],
+    cols: usize,
+    panel_px: u32,
+) -> Result<String, PlotError> {
+    let cols = cols.clamp(1, panels.len().max(1));
+    let rows = panels.len().div_ceil(cols).max(1);
+    let size = (panel_px * cols as u32, panel_px * rows as u32);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let areas = root.split_evenly((rows, cols));
+        for (area, plot) in areas.iter().zip(panels) {
+            draw_panel(area, plot)?;
+        }
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
+}
+
+/// Renders one trajectory panel as a 900 x 900 px SVG string (what `run --out` writes).
+pub fn render_svg(plot: &TrajectoryPlot) -> Result<String, PlotError> {
+    render_panels_svg(std::slice::from_ref(plot), 1, 900)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> TrajectoryPlot {
+        TrajectoryPlot {
+            title: "test".into(),
+            uavs: vec![UavTrack {
+                label: "UAV 1 (LVFG)".into(),
+                path_m: vec![DVec2::new(100.0, 100.0), DVec2::new(50.0, 60.0)],
+                standoff_radius_m: 30.0,
+            }],
+            target_m: vec![DVec2::ZERO, DVec2::new(1.0, 0.0)],
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn svg_has_title_axes_legend_and_circle() {
+        let svg = render_svg(&sample()).unwrap();
+        assert!(svg.starts_with("<svg"));
+        for text in [
+            "test",
+            "east x (m)",
+            "north y (m)",
+            "UAV 1 (LVFG)",
+            "target",
+            "standoff circle",
+        ] {
+            assert!(svg.contains(text), "missing {text}");
+        }
+    }
+
+    #[test]
+    fn plot_area_pixels_match_the_equal_aspect_assumption() {
+        let mut svg = String::new();
+        let root = SVGBackend::with_string(&mut svg, (900, 700)).into_drawing_area();
+        let area = root.titled("t", (FONT, 18)).unwrap();
+        let (w, h) = area.dim_in_pixel();
+        let chart = ChartBuilder::on(&area)
+            .margin(MARGIN_PX)
+            .x_label_area_size(X_LABEL_PX)
+            .y_label_area_size(Y_LABEL_PX)
+            .build_cartesian_2d(0.0..1.0, 0.0..1.0)
+            .unwrap();
+        let (pw, ph) = chart.plotting_area().dim_in_pixel();
+        assert_eq!(
+            (pw, ph),
+            (
+                w - 2 * MARGIN_PX - Y_LABEL_PX,
+                h - 2 * MARGIN_PX - X_LABEL_PX
+            )
+        );
+    }
+
+    #[test]
+    fn empty_and_nan_input_still_renders() {
+        let mut p = sample();
+        p.uavs[0].path_m.push(DVec2::new(f64::NAN, 1.0));
+        p.uavs[0].standoff_radius_m = f64::NAN;
+        assert!(render_svg(&p).is_ok());
+        assert!(render_svg(&TrajectoryPlot::default()).is_ok());
+        assert!(render_panels_svg(&[], 2, 300).is_ok());
+    }
+
+    #[test]
+    fn rendering_is_deterministic() {
+        assert_eq!(
+            render_svg(&sample()).unwrap(),
+            render_svg(&sample()).unwrap()
+        );
+    }
+}

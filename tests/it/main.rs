@@ -1,0 +1,8 @@
+//! End-to-end tests of the `standoff` binary and the scenarios (one test binary).
+
+mod bad;
+mod cli;
+mod figures;
+mod helpers;
+mod results;
+mod snapshots;

@@ -1,0 +1,288 @@
+//! The Done-when claims of issue 4, measured with `standoff run --json` on scenarios/, and
+//! the measured tables of docs/results.md (regenerate them with
+//! `STANDOFF_UPDATE_RESULTS=1 cargo test -p standoff --test it results`; without the
+//! variable the test fails when the document differs from what the code measures now).
+
+use std::fs;
+
+use serde_json::Value;
+use standoff::guidance::{asb_bound_tlvfg, asb_lvfg};
+
+use crate::helpers::{
+    arg, code, metric, numbers, repo, run_json, scenario_files, standoff, stderr, uav_blocks,
+};
+
+/// `x` with 3 decimals, or "n/a".
+fn fmt(x: Option<f64>) -> String {
+    x.map_or_else(|| "n/a".to_owned(), |v| format!("{v:.3}"))
+}
+
+/// The scenario files whose stem starts with `prefix`, as repository-relative arguments.
+fn scenarios(prefix: &str) -> Vec<String> {
+    scenario_files()
+        .into_iter()
+        .filter(|p| {
+            p.file_stem()
+                .and_then(|s| s.to_str())
+                .is_some_and(|s| s.starts_with(prefix))
+        })
+        .map(|p| format!("scenarios/{}", p.file_name().unwrap().to_string_lossy()))
+        .collect()
+}
+
+/// The measured table of one figure: one row per scenario file and UAV.
+fn table(prefix: &str) -> String {
+    let mut t = String::from(
+        "| scenario | UAV | law | standoff_rms_m | asb_m | fov_fraction | time_to_orbit_s | flags |\n\
+         | --- | --- | --- | ---: | ---: | ---: | ---: | --- |\n",
+    );
+    for file in scenarios(prefix) {
+        let v = run_json(&file);
+        let name = v["name"].as_str().unwrap_or("?").to_owned();
+        for block in uav_blocks(&v) {
+            let flags: Vec<&str> = block["flags"]
+                .as_array()
+                .map(|a| a.iter().filter_map(Value::as_str).collect())
+                .unwrap_or_default();
+            t.push_str(&format!(
+                "| {name} | {} | {} | {} | {} | {} | {} | {} |\n",
+                block["name"].as_str().unwrap_or("?"),
+                block["law"].as_str().unwrap_or("?"),
+                fmt(metric(block, "standoff_rms_m")),
+                fmt(metric(block, "asb_m")),
+                fmt(metric(block, "fov_fraction")),
+                fmt(metric(block, "time_to_orbit_s")),
+                if flags.is_empty() {
+                    "-".to_owned()
+                } else {
+                    flags.join(", ")
+                },
+            ));
+        }
+    }
+    t
+}
+
+/// The fig06/fig07 numbers of the figures' CSVs, as written by `standoff figures`.
+fn fig06_07_table() -> String {
+    let dir = tempfile::tempdir().unwrap();
+    let mut notes = String::new();
+    for id in ["fig06", "fig07"] {
+        let out = standoff(&["figures", "--only", id, "--out", &arg(dir.path())]);
+        assert_eq!(code(&out), Some(0), "{}", stderr(&out));
+        notes.push_str(&String::from_utf8_lossy(&out.stdout));
+    }
+    let csv = fs::read_to_string(dir.path().join("fig07.csv")).unwrap();
+    let sim_at = |law: &str| -> String {
+        csv.lines()
+            .map(|l| l.split(',').collect::<Vec<_>>())
+            .find(|c| c[0] == law && c[1] == "1" && c[2] == "40" && c[3] == "simulated")
+            .map_or_else(
+                || "n/a".into(),
+                |c| format!("{:.3}", c[4].parse::<f64>().unwrap_or(f64::NAN)),
+            )
+    };
+    let ratio_line = notes
+        .lines()
+        .find(|l| l.contains("mean LVFG/TVFG ratio"))
+        .unwrap_or("")
+        .trim()
+        .to_owned();
+    format!(
+        "| quantity | paper | Prop. 3 closed form | measured (`standoff figures`) |\n\
+         | --- | ---: | ---: | ---: |\n\
+         | T+LVFG ASB, R = 40 m, dt = 1 s, V = 14 m/s | 0.65 m | {:.3} m | {} m |\n\
+         | LVFG ASB, R = 40 m, dt = 1 s, V = 14 m/s | 6.5 m | {:.3} m | {} m |\n\n\
+         fig06: {ratio_line}\n",
+        asb_bound_tlvfg(40.0, 14.0, 1.0),
+        sim_at("tlvfg"),
+        asb_lvfg(40.0, 14.0, 1.0),
+        sim_at("lvfg"),
+    )
+}
+
+/// Checks (or, with STANDOFF_UPDATE_RESULTS=1, rewrites) the block between the markers
+/// `<!-- measured:KEY -->` and `<!-- /measured:KEY -->` of docs/results.md.
+fn check_block(doc: &mut String, key: &str, body: &str) -> Result<(), String> {
+    let (begin, end) = (
+        format!("<!-- measured:{key} -->\n"),
+        format!("<!-- /measured:{key} -->"),
+    );
+    let (Some(b), Some(e)) = (doc.find(&begin), doc.find(&end)) else {
+        return Err(format!("docs/results.md lacks the markers of {key}"));
+    };
+    let current = &doc[b + begin.len()..e];
+    if current == body {
+        return Ok(());
+    }
+    if std::env::var_os("STANDOFF_UPDATE_RESULTS").is_some() {
+        doc.replace_range(b + begin.len()..e, body);
+        return Ok(());
+    }
+    Err(format!(
+        "docs/results.md block {key} differs from the measured values:\n{body}"
+    ))
+}
+
+#[test]
+fn results_md_holds_the_measured_numbers() {
+    let path = repo().join("docs/results.md");
+    let mut doc = fs::read_to_string(&path).unwrap();
+    let mut errors = Vec::new();
+    for prefix in ["fig05", "fig11", "fig12", "fig13"] {
+        if let Err(e) = check_block(&mut doc, prefix, &table(prefix)) {
+            errors.push(e);
+        }
+    }
+    if let Err(e) = check_block(&mut doc, "fig06-fig07", &fig06_07_table()) {
+        errors.push(e);
+    }
+    if std::env::var_os("STANDOFF_UPDATE_RESULTS").is_some() {
+        fs::write(&path, &doc).unwrap();
+    }
+    assert!(errors.is_empty(), "{}", errors.join("\n\n"));
+}
+
+#[test]
+fn fig05_tvfg_reaches_the_circle_and_lvfg_settles_at_prop3() {
+    let files = scenarios("fig05");
+    assert!(
+        files.len() >= 2,
+        "fig05 scenarios for rho = 0 and pi: {files:?}"
+    );
+    let mut seen = (0, 0);
+    for file in files {
+        let v = run_json(&file);
+        for block in uav_blocks(&v) {
+            let r = block["standoff_radius_m"].as_f64().unwrap();
+            let asb = metric(block, "asb_m").unwrap_or(f64::NAN);
+            match block["law"].as_str() {
+                Some("tvfg") => {
+                    assert!(asb <= 1.0, "{file}: TVFG asb_m {asb} > 1 m");
+                    seen.0 += 1;
+                }
+                Some("lvfg") => {
+                    let want = asb_lvfg(r, 14.0, 1.0);
+                    assert!(
+                        (asb - want).abs() <= 1e-3 * want,
+                        "{file}: LVFG asb_m {asb}, asb_lvfg {want}"
+                    );
+                    seen.1 += 1;
+                }
+                other => panic!("{file}: unexpected law {other:?}"),
+            }
+        }
+    }
+    assert!(
+        seen.0 >= 2 && seen.1 >= 2,
+        "both laws at both headings: {seen:?}"
+    );
+}
+
+/// (wind speed m/s, T+LVFG rms, LVFG rms) of every fig12 scenario.
+fn fig12_rms() -> Vec<(f64, f64, f64)> {
+    scenarios("fig12")
+        .into_iter()
+        .map(|file| {
+            let text = fs::read_to_string(repo().join(&file)).unwrap();
+            let v = run_json(&file);
+            let rms = |law: &str| {
+                uav_blocks(&v)
+                    .into_iter()
+                    .find(|b| b["law"] == law)
+                    .and_then(|b| metric(b, "standoff_rms_m"))
+                    .unwrap_or(f64::NAN)
+            };
+            (wind_speed(&text), rms("tlvfg"), rms("lvfg"))
+        })
+        .collect()
+}
+
+/// The `[wind] speed_m_s` of a scenario text (0 without a wind section).
+fn wind_speed(text: &str) -> f64 {
+    let mut in_wind = false;
+    for line in text.lines().map(str::trim) {
+        if line.starts_with('[') {
+            in_wind = line == "[wind]";
+        } else if in_wind && line.starts_with("speed_m_s") {
+            return line
+                .split('=')
+                .nth(1)
+                .and_then(|v| v.trim().parse().ok())
+                .unwrap_or(f64::NAN);
+        }
+    }
+    0.0
+}
+
+#[test]
+fn fig12_tlvfg_beats_lvfg_in_light_wind() {
+    let rows = fig12_rms();
+    for w in [0.0, 1.0, 2.0] {
+        let (_, t, l) = rows
+            .iter()
+            .find(|r| r.0 == w)
+            .copied()
+            .unwrap_or_else(|| panic!("no fig12 scenario at {w} m/s: {rows:?}"));
+        assert!(t < l, "wind {w} m/s: T+LVFG rms {t} not below LVFG rms {l}");
+    }
+}
+
+#[test]
+fn fig12_wind_at_airspeed_runs_to_the_end_finite_and_flagged() {
+    let file = scenarios("fig12")
+        .into_iter()
+        .find(|f| wind_speed(&fs::read_to_string(repo().join(f)).unwrap()) >= 14.0)
+        .expect("a fig12 scenario with 14 m/s wind");
+    let dir = tempfile::tempdir().unwrap();
+    let out = standoff(&["run", &file, "--out", &arg(dir.path()), "--json"]);
+    assert_eq!(code(&out), Some(0), "{}", stderr(&out));
+    assert!(stderr(&out).contains("warning:"), "{}", stderr(&out));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let steps = v["steps"].as_u64().unwrap();
+    assert!(
+        (v["duration_s"].as_f64().unwrap() - steps as f64 * v["dt_s"].as_f64().unwrap()).abs()
+            < 1e-9
+    );
+    assert!(
+        v["flags"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|f| f == "wind_at_or_above_airspeed"),
+        "{v}"
+    );
+    for law in ["lvfg", "tlvfg"] {
+        let block = uav_blocks(&v)
+            .into_iter()
+            .find(|b| b["law"] == law)
+            .unwrap_or_else(|| panic!("{law} in {file}"));
+        for key in ["standoff_rms_m", "fov_fraction", "distance_flown_m"] {
+            assert!(
+                metric(block, key).is_some_and(f64::is_finite),
+                "{law} {key}: {block}"
+            );
+        }
+    }
+    let mut all = Vec::new();
+    numbers(&v, &mut all);
+    assert!(all.iter().all(|x| x.is_finite()));
+    let csv = fs::read_to_string(dir.path().join("trajectory.csv")).unwrap();
+    assert_eq!(
+        csv.lines().count() as u64,
+        1 + steps + 1,
+        "every sample recorded"
+    );
+    for line in csv.lines().skip(1) {
+        for cell in line.split(',') {
+            assert!(
+                cell.parse::<f64>().is_ok_and(f64::is_finite),
+                "non-finite cell {cell:?} in {line}"
+            );
+        }
+    }
+    assert!(
+        fs::read_to_string(dir.path().join("summary.json")).unwrap()
+            == String::from_utf8_lossy(&out.stdout)
+    );
+}
