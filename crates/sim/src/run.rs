@@ -108,7 +108,7 @@ pub fn run(scenario: &Scenario) -> RunResult {
         })
         .collect();
     let every = sim.record_every_steps.max(1);
-    let kept = sim.steps / every + 2;
+    let kept = sim.kept_samples();
     let mut trajectory = Vec::with_capacity(usize::try_from(kept).unwrap_or(0));
     for k in 0..=sim.steps {
         let t_s = k as f64 * dt_s;

@@ -94,6 +94,13 @@ impl SimSettings {
     pub fn duration_s(&self) -> f64 {
         self.steps as f64 * self.dt_s
     }
+
+    /// Number of samples the trajectory keeps: `k = 0, n, 2n, ...` (`n =
+    /// record_every_steps`) and the last sample `k = steps`.
+    pub fn kept_samples(&self) -> u64 {
+        let n = self.record_every_steps.max(1);
+        self.steps / n + 1 + u64::from(self.steps % n != 0)
+    }
 }
 
 /// One UAV of `[[uavs]]`.

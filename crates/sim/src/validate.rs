@@ -231,6 +231,14 @@ impl Checker<'_> {
         v
     }
 
+    /// `v`, or a "missing required section" problem naming the TOML header.
+    fn section<T>(&mut self, v: Option<T>, path: &KeyPath, header: &str) -> Option<T> {
+        if v.is_none() {
+            self.problem(path, format!("missing required section {header}"));
+        }
+        v
+    }
+
     /// Checks `v` against `rule`; `None` (and a problem) when it fails.
     fn check(&mut self, v: f64, path: &KeyPath, rule: Rule) -> Option<f64> {
         if !v.is_finite() {
@@ -295,19 +303,21 @@ impl Checker<'_> {
         let root = KeyPath::root();
         let name = self.name(file.name, &root.key("name"), path);
         let sim_path = root.key("sim");
-        let sim = match self.required(file.sim, &sim_path) {
+        let sim = match self.section(file.sim, &sim_path, "[sim]") {
             Some(s) => self.sim(s, &sim_path),
             None => None,
         };
-        let wind_vel = self.wind(file.wind.unwrap_or_default(), &root.key("wind"));
+        let wind = self.wind(file.wind.unwrap_or_default(), &root.key("wind"));
+        let wind_vel = wind.map(|(v, _)| v);
+        let wind_speed = wind.map(|(_, s)| s);
         let target_path = root.key("target");
-        let target = match self.required(file.target, &target_path) {
+        let target = match self.section(file.target, &target_path, "[target]") {
             Some(t) => self.target(t, &target_path, path),
             None => None,
         };
         let uavs_path = root.key("uavs");
-        let uavs = match self.required(file.uavs, &uavs_path) {
-            Some(u) => self.uavs(u, &uavs_path, target.as_ref(), wind_vel, sim.as_ref()),
+        let uavs = match self.section(file.uavs, &uavs_path, "[[uavs]]") {
+            Some(u) => self.uavs(u, &uavs_path, target.as_ref(), wind_speed, sim.as_ref()),
             None => None,
         };
         let metrics = self.metrics(
@@ -432,11 +442,12 @@ impl Checker<'_> {
         })
     }
 
-    fn wind(&mut self, w: WindFile, p: &KeyPath) -> Option<DVec2> {
+    /// The wind velocity and its speed as given.
+    fn wind(&mut self, w: WindFile, p: &KeyPath) -> Option<(DVec2, f64)> {
         let speed = self.num_or(w.speed_m_s, &p.key("speed_m_s"), Rule::NonNegative, 0.0);
         let toward = self.num_or(w.toward_deg, &p.key("toward_deg"), Rule::Finite, 0.0);
         let (speed, toward) = (speed?, toward?.to_radians());
-        Some(speed * DVec2::new(toward.cos(), toward.sin()))
+        Some((speed * DVec2::new(toward.cos(), toward.sin()), speed))
     }
 
     fn metrics(
@@ -485,7 +496,7 @@ impl Checker<'_> {
         uavs: Vec<UavFile>,
         p: &KeyPath,
         target: Option<&TargetSpec>,
-        wind_vel: Option<DVec2>,
+        wind_speed_m_s: Option<f64>,
         sim: Option<&SimSettings>,
     ) -> Option<Vec<UavConfig>> {
         if uavs.is_empty() {
@@ -504,7 +515,7 @@ impl Checker<'_> {
             return None;
         }
         if let Some(sim) = sim {
-            let recorded = (sim.steps / sim.record_every_steps + 2) * uavs.len() as u64;
+            let recorded = sim.kept_samples() * uavs.len() as u64;
             if recorded > limits::MAX_RECORDED_UAV_SAMPLES {
                 self.problem(
                     &KeyPath::root().key("sim").key("duration_s"),
@@ -520,7 +531,7 @@ impl Checker<'_> {
         let mut out = Vec::with_capacity(n);
         let mut ok = true;
         for (i, u) in uavs.into_iter().enumerate() {
-            match self.uav(u, &p.index(i), i, target, wind_vel) {
+            match self.uav(u, &p.index(i), i, target, wind_speed_m_s) {
                 Some(u) => out.push(u),
                 None => ok = false,
             }
@@ -544,7 +555,7 @@ impl Checker<'_> {
         p: &KeyPath,
         index: usize,
         target: Option<&TargetSpec>,
-        wind_vel: Option<DVec2>,
+        wind_speed_m_s: Option<f64>,
     ) -> Option<UavConfig> {
         let name_key = p.key("name");
         let name = u.name.unwrap_or_else(|| format!("uav{index}"));
@@ -696,8 +707,7 @@ impl Checker<'_> {
             );
             flags.push(Flag::StandoffRadiusBelowTurnRadius);
         }
-        if let Some(wind) = wind_vel {
-            let w = wind.length();
+        if let Some(w) = wind_speed_m_s {
             if w >= limits.speed_max_m_s {
                 self.warn(
                     &KeyPath::root().key("wind").key("speed_m_s"),

@@ -1,0 +1,8 @@
+//! Integration tests of standoff-sim: validation messages, the loop against Prop. 3,
+//! determinism, and the shipped scenarios.
+
+mod common;
+mod determinism;
+mod prop3;
+mod scenarios;
+mod validation;

@@ -1,0 +1,96 @@
+//! The shipped scenarios: all valid, all finite, and the measured claims.
+
+use std::path::{Path, PathBuf};
+
+use standoff_guidance::asb_lvfg;
+use standoff_sim::{Flag, RunResult};
+
+fn scenario_files() -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir("../../scenarios")
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    files
+}
+
+fn run(name: &str) -> RunResult {
+    let path = format!("../../scenarios/{name}.toml");
+    let s = standoff_sim::load_scenario(Path::new(&path)).unwrap();
+    standoff_sim::run(&s)
+}
+
+fn rms(r: &RunResult, uav: &str) -> f64 {
+    let u = r.summary.uavs.iter().find(|u| u.name == uav).unwrap();
+    u.metrics.standoff_rms_m.unwrap()
+}
+
+#[test]
+fn every_scenario_validates_and_runs_with_finite_outputs() {
+    let files = scenario_files();
+    assert!(files.len() >= 17, "{files:?}");
+    for path in files {
+        let s = standoff_sim::load_scenario(&path)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let r = standoff_sim::run(&s);
+        let json = standoff_sim::summary_json(&r);
+        let value: serde_json::Value = serde_json::from_str(&json).unwrap();
+        assert_eq!(value["steps"].as_u64(), Some(s.sim().steps));
+        let csv = standoff_sim::trajectory_csv(&r);
+        for (i, line) in csv.lines().enumerate().skip(1) {
+            assert!(
+                line.split(',').all(|f| !f.is_empty()),
+                "{}: empty (non-finite) field in row {i}: {line}",
+                path.display()
+            );
+        }
+    }
+}
+
+#[test]
+fn fig05_tvfg_within_1_m_and_lvfg_at_asb_lvfg() {
+    for name in ["fig05-rho0", "fig05-rhopi"] {
+        let r = run(name);
+        let tvfg = &r.summary.uavs[1];
+        assert_eq!(tvfg.law, "tvfg");
+        assert!(
+            tvfg.metrics.asb_m.unwrap() < 1.0,
+            "{name}: {:?}",
+            tvfg.metrics
+        );
+        let lvfg = &r.summary.uavs[0];
+        let want = asb_lvfg(30.0, 14.0, 1.0);
+        let got = lvfg.metrics.asb_m.unwrap();
+        assert!(
+            (got - want).abs() <= 1e-3 * want,
+            "{name}: LVFG {got} vs {want}"
+        );
+    }
+}
+
+#[test]
+fn fig12_tlvfg_beats_lvfg_in_light_wind() {
+    for name in ["fig12-wind00", "fig12-wind01", "fig12-wind02"] {
+        let r = run(name);
+        assert!(rms(&r, "tlvfg") < rms(&r, "lvfg"), "{name}");
+    }
+}
+
+#[test]
+fn fig12_wind_at_airspeed_runs_to_the_end_flagged_and_finite() {
+    let r = run("fig12-wind14");
+    assert_eq!(r.summary.steps, 600);
+    assert_eq!(r.trajectory.len(), 601);
+    assert!(r.summary.flags.contains(&Flag::WindAtOrAboveAirspeed));
+    assert!(!r.summary.warnings.is_empty());
+    let json = standoff_sim::summary_json(&r);
+    assert!(json.contains("\"wind_at_or_above_airspeed\""));
+    assert!(!json.contains("NaN") && !json.contains("Infinity"));
+    let value: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(value["flags"][0], "wind_at_or_above_airspeed");
+    for u in &r.summary.uavs {
+        assert!(u.metrics.standoff_rms_m.unwrap().is_finite());
+        assert!(u.metrics.fov_fraction.is_some());
+    }
+}
