@@ -9,6 +9,50 @@ use standoff_geometry::Circle;
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap};
 
+/// Per-tangent-point bookkeeping: best cost queued, settled, segment check cache.
+#[derive(Clone, Copy)]
+struct Entry {
+    best: f64,
+    settled: bool,
+    /// 0 = not checked, 1 = clear, 2 = blocked.
+    segment: u8,
+}
+
+const FRESH: Entry = Entry {
+    best: f64::INFINITY,
+    settled: false,
+    segment: 0,
+};
+
+/// Tangent-point table: a flat array for up to about 500 circles, a hash map beyond.
+enum Table {
+    Flat(Vec<Entry>),
+    Map(HashMap<u64, Entry>),
+}
+
+impl Table {
+    fn new(m: usize) -> Self {
+        let size = 4 * m * m;
+        if size <= 1 << 20 {
+            Table::Flat(vec![FRESH; size])
+        } else {
+            Table::Map(HashMap::new())
+        }
+    }
+    fn get(&self, k: u64) -> Entry {
+        match self {
+            Table::Flat(v) => v[k as usize],
+            Table::Map(m) => m.get(&k).copied().unwrap_or(FRESH),
+        }
+    }
+    fn get_mut(&mut self, k: u64) -> &mut Entry {
+        match self {
+            Table::Flat(v) => &mut v[k as usize],
+            Table::Map(m) => m.entry(k).or_insert(FRESH),
+        }
+    }
+}
+
 /// Shortest path from `start` to `goal` that stays out of the interiors of `circles`.
 ///
 /// The shortest path among discs is made of tangent segments (start and goal to a circle,
@@ -121,23 +165,23 @@ fn search(p: &Problem) -> Option<Vec<PathPiece>> {
         parent: usize::MAX,
         depart: p.start(),
     }];
-    let mut best: HashMap<u64, f64> = HashMap::new();
-    let mut settled: HashMap<u64, ()> = HashMap::new();
-    let mut seg_ok: HashMap<u64, bool> = HashMap::new();
+    let mut table = Table::new(m);
     let mut heap = BinaryHeap::new();
-    expand(p, &nodes, 0, m, goal, &mut best, &settled, &mut heap);
+    expand(p, &nodes, 0, m, goal, &mut table, &mut heap);
     while let Some(c) = heap.pop() {
-        if settled.contains_key(&c.key) {
+        let entry = table.get_mut(c.key);
+        if entry.settled {
             continue;
         }
-        let parent_circle = nodes[c.parent].circle;
-        let ok = *seg_ok
-            .entry(c.key)
-            .or_insert_with(|| p.segment_clear(c.depart, c.arrive, parent_circle, c.to));
-        if !ok {
+        if entry.segment == 0 {
+            let parent_circle = nodes[c.parent].circle;
+            let clear = p.segment_clear(c.depart, c.arrive, parent_circle, c.to);
+            entry.segment = if clear { 1 } else { 2 };
+        }
+        if entry.segment == 2 {
             continue;
         }
-        settled.insert(c.key, ());
+        entry.settled = true;
         nodes.push(Node {
             circle: c.to,
             dir: c.to_dir,
@@ -150,20 +194,18 @@ fn search(p: &Problem) -> Option<Vec<PathPiece>> {
         if c.to == gi {
             return Some(reconstruct(p, &nodes, idx));
         }
-        expand(p, &nodes, idx, m, goal, &mut best, &settled, &mut heap);
+        expand(p, &nodes, idx, m, goal, &mut table, &mut heap);
     }
     None
 }
 
-#[allow(clippy::too_many_arguments)]
 fn expand(
     p: &Problem,
     nodes: &[Node],
     idx: usize,
     m: usize,
     goal: DVec2,
-    best: &mut HashMap<u64, f64>,
-    settled: &HashMap<u64, ()>,
+    table: &mut Table,
     heap: &mut BinaryHeap<Cand>,
 ) {
     let node = &nodes[idx];
@@ -179,13 +221,14 @@ fn expand(
         };
         let g = node.g + from.radius * angle + q.distance(t);
         let k = key(m, node.circle, node.dir, to, to_dir);
-        if settled.contains_key(&k) || best.get(&k).is_some_and(|&b| b <= g) {
+        let entry = table.get(k);
+        if entry.settled || entry.best <= g || entry.segment == 2 {
             return;
         }
         if !p.arc_clear(node.circle, node.point, angle, node.dir) {
             return;
         }
-        best.insert(k, g);
+        table.get_mut(k).best = g;
         heap.push(Cand {
             f: g + t.distance(goal),
             g,

@@ -107,7 +107,6 @@ struct Leg {
     dir: f64,
     depart: DVec2,
     arrive: DVec2,
-    arc_angle: f64,
     cost: f64,
 }
 
@@ -193,7 +192,6 @@ impl Search<'_> {
             self.visit(leg.to, leg.dir, leg.arrive, g + leg.cost, depth + 1);
             self.used[leg.to] = false;
             self.pieces.truncate(mark);
-            let _ = leg.arc_angle;
         }
     }
 
@@ -231,7 +229,6 @@ impl Search<'_> {
                             dir: side,
                             depart: q,
                             arrive: t,
-                            arc_angle: angle,
                             cost: from.radius * angle + q.distance(t),
                         });
                     }

@@ -6,7 +6,7 @@ use crate::path::{Path, PathPiece};
 use crate::tangents::{TOL_M, arc_blocked_by, segment_blocked_by};
 use crate::{exact, paper};
 use glam::DVec2;
-use standoff_geometry::Circle;
+use standoff_geometry::{Circle, circle_circle_intersections};
 
 /// A planned path and the warnings that came with it.
 #[derive(Debug, Clone, PartialEq)]
@@ -53,7 +53,7 @@ impl Planner {
     ///
     /// ```
     /// use standoff_obstacles::Planner;
-    /// use standoff_geometry::Circle;
+    /// use standoff_geometry::{Circle, circle_circle_intersections};
     /// use glam::DVec2;
     /// let circles = [Circle::new(DVec2::new(50.0, 0.0), 10.0)];
     /// let plan = Planner::default().plan(DVec2::ZERO, DVec2::new(100.0, 0.0), &circles).unwrap();
@@ -250,7 +250,9 @@ pub(crate) fn nearest_free_point(p: DVec2, circles: &[Circle]) -> (DVec2, bool) 
         .collect();
     for (i, a) in circles.iter().enumerate() {
         for b in &circles[i + 1..] {
-            candidates.extend(circle_intersections(a, b).into_iter().flatten());
+            if let Some((l, r)) = circle_circle_intersections(a, b) {
+                candidates.extend([l, r]);
+            }
         }
     }
     let best = candidates
@@ -266,20 +268,6 @@ pub(crate) fn nearest_free_point(p: DVec2, circles: &[Circle]) -> (DVec2, bool) 
         DVec2::new(east + 1.0, p.y)
     };
     (best.unwrap_or_else(fallback), true)
-}
-
-/// Intersection points of two circles (eq. 13's construction), if they cross.
-fn circle_intersections(a: &Circle, b: &Circle) -> [Option<DVec2>; 2] {
-    let delta = b.center - a.center;
-    let d = delta.length();
-    if d.is_nan() || d <= 0.0 || d > a.radius + b.radius || d < (a.radius - b.radius).abs() {
-        return [None, None];
-    }
-    let x = (d * d + a.radius * a.radius - b.radius * b.radius) / (2.0 * d);
-    let h = (a.radius * a.radius - x * x).max(0.0).sqrt();
-    let u = delta / d;
-    let m = a.center + u * x;
-    [Some(m + u.perp() * h), Some(m - u.perp() * h)]
 }
 
 #[cfg(test)]

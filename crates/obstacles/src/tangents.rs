@@ -5,62 +5,42 @@
 //! travel (the centre on the right). A zero-radius circle is a point (the start or the goal).
 
 use glam::DVec2;
-use standoff_geometry::Circle;
+use standoff_geometry::{
+    Circle, TurnDirection, bitangent, segment_circle_intersections, segment_closest_param,
+    sweep_angle,
+};
 use std::f64::consts::TAU;
 
 /// Distance tolerance (m) of every blocking test: a path may graze a circle by this much.
 pub(crate) const TOL_M: f64 = 1e-6;
 
 /// The line leaving circle `a` (travelled in direction `sa`) tangentially and arriving
-/// tangentially on circle `b` (travelled in direction `sb`), as `(departure, arrival)` points.
+/// tangentially on circle `b` (travelled in direction `sb`), as `(departure, arrival)`:
+/// [`standoff_geometry::bitangent`] with the direction given as a sign. Equal signs give the
+/// outer bitangents, opposite signs the inner ones; with a zero radius they reduce to the
+/// point-to-circle tangents of eq. 5.
 ///
-/// With `n` the left normal of the line's direction `u`, travelling with the centre on the
-/// left means `c = q + r n`, on the right `c = q - r n`; so `n . (c_b - c_a) = sb rb - sa ra`.
-/// Writing `k = (sb rb - sa ra) / |c_b - c_a|`, the normal is `n = k d + sqrt(1 - k^2) perp(d)`
-/// (`d` the unit centre line; the `+` root makes `u` point from `a` towards `b`), the
-/// departure is `c_a - sa ra n` and the arrival `c_b - sb rb n`. The four `(sa, sb)` choices
-/// give the two outer (`sa = sb`) and the two inner (`sa != sb`) bitangents; with a zero
-/// radius they reduce to the point-to-circle tangents of eq. 5.
-///
-/// `None` when no such line exists (`|k| > 1`: one circle inside the other, or inner tangents
-/// of overlapping circles) or the centres coincide. `|k|` within `1e-12` of 1 is clamped, so a
-/// point exactly on a circle gets the zero-length tangent at itself.
+/// `None` when no such line exists (one circle inside the other, or inner tangents of
+/// overlapping circles) or the centres coincide; a point on a circle up to rounding gets the
+/// zero-length tangent at itself.
 pub(crate) fn directed_tangent(a: &Circle, sa: f64, b: &Circle, sb: f64) -> Option<(DVec2, DVec2)> {
-    let delta = b.center - a.center;
-    let len = delta.length();
-    if len.is_nan() || len <= 0.0 || !len.is_finite() {
-        return None;
-    }
-    let d = delta / len;
-    let mut k = (sb * b.radius - sa * a.radius) / len;
-    if k.abs() > 1.0 {
-        if k.abs() > 1.0 + 1e-12 {
-            return None;
-        }
-        k = k.signum();
-    }
-    let n = d * k + d.perp() * (1.0 - k * k).max(0.0).sqrt();
-    Some((
-        a.center - n * (sa * a.radius),
-        b.center - n * (sb * b.radius),
-    ))
+    bitangent(a, turn(sa), b, turn(sb))
 }
 
-/// Turning angle (rad, in `[0, 2 pi)`) from `from` to `to` about `center` in direction `dir`.
-///
-/// Angles within `1e-12` of a full turn count as `0` (the same point, up to rounding).
-pub(crate) fn arc_angle(center: DVec2, from: DVec2, to: DVec2, dir: f64) -> f64 {
-    let u = from - center;
-    let v = to - center;
-    let mut a = (dir * u.perp_dot(v)).atan2(u.dot(v));
-    if a < 0.0 {
-        a += TAU;
-    }
-    if a > TAU - 1e-12 || !a.is_finite() {
-        0.0
+fn turn(sign: f64) -> TurnDirection {
+    if sign < 0.0 {
+        TurnDirection::Cw
     } else {
-        a
+        TurnDirection::Ccw
     }
+}
+
+/// Turning angle (rad, in `[0, 2 pi)`) from `from` to `to` about `center` in direction `dir`
+/// ([`standoff_geometry::sweep_angle`]); angles within `1e-12` of a full turn count as `0`
+/// (the same point, up to rounding).
+pub(crate) fn arc_angle(center: DVec2, from: DVec2, to: DVec2, dir: f64) -> f64 {
+    let a = sweep_angle(center, from, to, turn(dir));
+    if a > TAU - 1e-12 { 0.0 } else { a }
 }
 
 /// Whether the segment `a -> b` passes through the interior of `c` by more than [`TOL_M`];
@@ -73,15 +53,17 @@ pub(crate) fn segment_blocked_by(a: DVec2, b: DVec2, c: &Circle) -> Option<f64> 
     if r <= 0.0 {
         return None;
     }
-    let ab = b - a;
-    let len2 = ab.length_squared();
-    let t = if len2 > 0.0 {
-        ((c.center - a).dot(ab) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let closest = a + ab * t;
-    (closest.distance_squared(c.center) < r * r).then_some(t)
+    // Cheap bounding-box rejection first: most circles are nowhere near a given leg.
+    let (lo, hi) = (a.min(b), a.max(b));
+    if c.center.x + r < lo.x
+        || c.center.x - r > hi.x
+        || c.center.y + r < lo.y
+        || c.center.y - r > hi.y
+    {
+        return None;
+    }
+    let t = segment_closest_param(a, b, c.center);
+    (a.lerp(b, t).distance_squared(c.center) < r * r).then_some(t)
 }
 
 /// Parameter in `[0, 1]` where the segment `a -> b` enters the disc `c` (eq. 20: the smaller
@@ -90,16 +72,13 @@ pub(crate) fn segment_blocked_by(a: DVec2, b: DVec2, c: &Circle) -> Option<f64> 
 /// Only meaningful when [`segment_blocked_by`] reported a crossing; used to order crossings
 /// along the path-line (the nearest crossed obstacle is the most effective one).
 pub(crate) fn entry_parameter(a: DVec2, b: DVec2, c: &Circle) -> f64 {
-    let ab = b - a;
-    let f = a - c.center;
-    let qa = ab.length_squared();
-    if qa <= 0.0 {
+    if c.signed_distance(a) <= 0.0 {
         return 0.0;
     }
-    let qb = f.dot(ab);
-    let qc = f.length_squared() - c.radius * c.radius;
-    let disc = (qb * qb - qa * qc).max(0.0);
-    ((-qb - disc.sqrt()) / qa).clamp(0.0, 1.0)
+    segment_circle_intersections(a, b, c)
+        .first()
+        .copied()
+        .unwrap_or_else(|| segment_closest_param(a, b, c.center))
 }
 
 /// Whether the arc of `circle` from `from`, turning `angle` rad in direction `dir`, runs
