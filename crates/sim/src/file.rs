@@ -104,16 +104,19 @@ pub(crate) struct MetricsFile {
 }
 
 /// `[predictor]`.
-// Parsed so that the schema is fixed; validation refuses it until the predictor is wired in.
-#[allow(dead_code)]
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct PredictorFile {
     pub particles: Option<i64>,
     pub candidates: Option<i64>,
     pub resample_threshold: Option<f64>,
+    pub gate_sigmas: Option<f64>,
     pub initial_position_std_m: Option<f64>,
+    pub initial_velocity_std_m_s: Option<f64>,
     pub motion: Option<String>,
+    pub accel_noise_m_s_per_sqrt_s: Option<f64>,
+    pub speed_max_m_s: Option<f64>,
+    pub reachable_model: Option<String>,
 }
 
 /// One `[[obstacles]]` entry.

@@ -11,14 +11,16 @@
 //! | What | Where |
 //! | --- | --- |
 //! | Read and validate a scenario file; every problem with key and line | [`load_scenario`], [`parse_scenario`], [`ScenarioError`], [`Problem`] |
-//! | The validated scenario | [`Scenario`], [`UavConfig`], [`TargetSpec`], [`SimSettings`], [`MetricsSettings`], [`LawKind`], [`Flag`] |
-//! | The time loop of DESIGN.md (sensor, guidance, turn-limited step) | [`run`] |
+//! | The validated scenario | [`Scenario`], [`UavConfig`], [`TargetSpec`], [`SimSettings`], [`MetricsSettings`], [`PredictorSettings`], [`ParticleMotion`], [`LawKind`], [`Flag`] |
+//! | The time loop of DESIGN.md (sensor, predictor, planning, guidance, turn-limited step) | [`run`] |
+//! | Particle tracking: where the UAV steers with a predictor | [`run`] (module docs of the loop), `docs/scenario-format.md` |
 //! | Metrics per UAV, as defined in `docs/scenario-format.md` | [`Metrics`] |
 //! | Summary and its JSON | [`Summary`], [`UavSummary`], [`summary_json`] |
-//! | Trajectory and its CSV | [`Sample`], [`UavSample`], [`trajectory_csv`] |
+//! | Trajectory and its CSV | [`Sample`], [`UavSample`], [`TrackSample`], [`trajectory_csv`] |
 //! | Plot data for the CLI's SVG | [`PlotData`], [`UavPath`] |
 //! | Atomic output files | [`write_outputs_atomic`] |
 //! | Resource limits | [`limits`] |
+//! | Monte Carlo sweeps: `[sweep]` grid x seeds, shards, merge, `runs.csv` / `stats.csv` | [`sweep`] |
 //!
 //! The scenario format is documented key by key in `docs/scenario-format.md`.
 //!
@@ -78,7 +80,9 @@ mod plot;
 mod run;
 mod scenario;
 mod summary;
+pub mod sweep;
 mod targets;
+mod tracking;
 mod trajectory;
 mod validate;
 
@@ -89,7 +93,7 @@ pub use plot::{PlotData, UavPath};
 pub use run::run;
 pub use scenario::{Flag, LawKind, MetricsSettings, Scenario, SimSettings, TargetSpec, UavConfig};
 pub use summary::{Summary, UavSummary, summary_json};
-pub use trajectory::{Sample, UavSample, trajectory_csv};
+pub use trajectory::{Sample, TrackSample, UavSample, trajectory_csv};
 pub use validate::{load_scenario, parse_scenario};
 
 /// Everything a run produces.

@@ -21,6 +21,11 @@
 //! - `infeasible_fraction`: share of samples whose guidance command was marked infeasible
 //!   (the wind triangle could not hold the field direction).
 //! - `final_range_m`: `r` at the last sample.
+//! - `estimation_rms_m`: with a predictor, `sqrt(mean(|e_k - x_k|^2))` over all samples, `e_k`
+//!   the particle estimate after the sample's update and `x_k` the true target position;
+//!   null without a predictor.
+//! - `search_fraction`: with a predictor, the share of samples in which the estimate was
+//!   out of view and the UAV flew to its destination; null without a predictor.
 //!
 //! Every value is finite or null: a non-finite result (which the loop never produces for a
 //! validated scenario) is reported as null, never as NaN.
@@ -54,6 +59,12 @@ pub struct Metrics {
     pub infeasible_fraction: Option<f64>,
     /// UAV-target distance at the last sample (m).
     pub final_range_m: Option<f64>,
+    /// RMS distance between the particle estimate and the true target (m); null without a
+    /// predictor.
+    pub estimation_rms_m: Option<f64>,
+    /// Share of samples spent flying to the destination with the estimate out of view;
+    /// null without a predictor.
+    pub search_fraction: Option<f64>,
 }
 
 /// Accumulates one UAV's metrics over the samples of a run.
@@ -75,6 +86,9 @@ pub(crate) struct MetricsAcc {
     orbit: Option<(f64, f64)>,
     after_orbit_n: u64,
     after_orbit_fov: u64,
+    estimates: u64,
+    estimate_sq_sum: f64,
+    searching: u64,
 }
 
 impl MetricsAcc {
@@ -102,6 +116,9 @@ impl MetricsAcc {
             orbit: None,
             after_orbit_n: 0,
             after_orbit_fov: 0,
+            estimates: 0,
+            estimate_sq_sum: 0.0,
+            searching: 0,
         }
     }
 
@@ -129,6 +146,14 @@ impl MetricsAcc {
             self.after_orbit_fov += u64::from(in_fov);
         }
         in_fov
+    }
+
+    /// Records the predictor at the current sample: the estimate's distance from the true
+    /// target and whether the UAV is searching.
+    pub(crate) fn tracked(&mut self, estimate_error_m: f64, searching: bool) {
+        self.estimates += 1;
+        self.estimate_sq_sum += estimate_error_m * estimate_error_m;
+        self.searching += u64::from(searching);
     }
 
     /// Adds one straight move of `length_m` to the flown distance.
@@ -164,6 +189,10 @@ impl MetricsAcc {
             distance_flown_m: finite((self.samples > 0).then_some(self.flown_m)),
             infeasible_fraction: share(self.infeasible, self.samples),
             final_range_m: finite((self.samples > 0).then_some(self.final_range_m)),
+            estimation_rms_m: finite(
+                (self.estimates > 0).then(|| (self.estimate_sq_sum / self.estimates as f64).sqrt()),
+            ),
+            search_fraction: share(self.searching, self.estimates),
         }
     }
 }
@@ -211,6 +240,20 @@ mod tests {
         assert_eq!(m.distance_flown_m, Some(20.0));
         assert_eq!(m.final_range_m, Some(13.0));
         assert_eq!(m.min_obstacle_clearance_m, None);
+        assert_eq!(m.estimation_rms_m, None);
+        assert_eq!(m.search_fraction, None);
+    }
+
+    #[test]
+    fn estimation_error_is_an_rms_over_the_tracked_samples() {
+        let mut acc = MetricsAcc::new(10.0, 1.0, 0.0, 5.0);
+        for (err, searching) in [(3.0, false), (4.0, true)] {
+            acc.sample(0.0, 10.0, true);
+            acc.tracked(err, searching);
+        }
+        let m = acc.finish();
+        assert_abs_diff_eq!(m.estimation_rms_m.unwrap(), 12.5f64.sqrt(), epsilon = 1e-12);
+        assert_abs_diff_eq!(m.search_fraction.unwrap(), 0.5, epsilon = 1e-12);
     }
 
     #[test]

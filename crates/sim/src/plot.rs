@@ -17,6 +17,8 @@ pub struct UavPath {
     pub standoff_circle: Circle,
     /// Field-of-view radius (m).
     pub fov_radius_m: f64,
+    /// The particle estimate over the kept samples (m); empty without a predictor.
+    pub estimate_points: Vec<DVec2>,
 }
 
 /// Everything the trajectory plot shows, in world metres (east = x, north = y).

@@ -2,19 +2,29 @@
 //!
 //! At each sample `k = 0..=steps` (`t_k = k * dt_s`): the target's true state is read; for
 //! each UAV (independently) the sensor looks (target inside the field-of-view radius, then
-//! detected with the detection probability), the guidance law computes the command from the
-//! target-relative position, the target's velocity and the wind (eq. 9-10), the metrics take
-//! the sample, and, unless `k` is the last sample, the UAV takes the turn-limited
-//! heading-then-move step ([`UavState::step`](standoff_guidance::UavState::step)); then the
-//! target advances by `dt_s`.
+//! detected with the detection probability); with a predictor, the particles are predicted
+//! and updated with that look and, every planning cycle, the destination is chosen (see
+//! the tracking rules below); the guidance law computes the command from the position
+//! relative to its reference, the reference's velocity and the wind (eq. 9-10); the metrics
+//! take the sample, and, unless `k` is the last sample, the UAV takes the turn-limited
+//! heading-then-move step ([`UavState::step`](standoff_guidance::UavState::step)). Then
+//! the target advances by `dt_s`.
 //!
-//! Random streams: the target draws from `Pcg64` seeded with `seed`; UAV `i`'s sensor from
-//! its own stream (`Pcg64::new(seed, 2 i + 1)`), so adding a UAV or changing a detection
-//! probability does not change the target's motion.
+//! Without a predictor the reference is the true target (position and velocity). With
+//! one, while the particle estimate is inside the field of view, the law orbits the
+//! estimate (with its mean velocity) at the nominal speed; when the estimate is out of view
+//! the UAV flies straight to the destination of the last planning cycle at its maximum
+//! speed (the reachable point whose field of view holds the most particle weight at the
+//! end of the cycle: eq. 19, ties by eq. 20).
+//!
+//! Random streams: the target draws from `Pcg64` seeded with `seed`; UAV `i`'s sensor and
+//! predictor from its own stream (`Pcg64::new(seed, 2 i + 1)`), so adding a UAV or changing
+//! a detection probability does not change the target's motion.
 
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
+use standoff_guidance::wind::follow_course;
 use standoff_guidance::{
     GuidanceCommand, GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, Tvfg,
 };
@@ -26,7 +36,8 @@ use crate::plot::{PlotData, UavPath};
 use crate::scenario::{LawKind, Scenario, UavConfig};
 use crate::summary::{Summary, UavSummary};
 use crate::targets::build_target;
-use crate::trajectory::{Sample, UavSample};
+use crate::tracking::{Steer, Tracker};
+use crate::trajectory::{Sample, TrackSample, UavSample};
 
 /// The guidance law of a UAV.
 fn build_law(cfg: &UavConfig) -> Box<dyn GuidanceLaw> {
@@ -46,6 +57,7 @@ struct UavRun<'a> {
     state: standoff_guidance::UavState,
     rng: Pcg64,
     acc: MetricsAcc,
+    tracker: Option<Tracker>,
 }
 
 /// Runs `scenario` to the end and returns its summary, trajectory and plot data.
@@ -90,23 +102,37 @@ pub fn run(scenario: &Scenario) -> RunResult {
             Box::new(Parked(scenario.target.initial_pos()))
         }
     };
-    let mut uavs: Vec<UavRun<'_>> = scenario
-        .uavs
-        .iter()
-        .enumerate()
-        .map(|(i, cfg)| UavRun {
+    let initial = target.state();
+    let mut uavs: Vec<UavRun<'_>> = Vec::with_capacity(scenario.uavs.len());
+    for (i, cfg) in scenario.uavs.iter().enumerate() {
+        let mut rng = Pcg64::new(u128::from(sim.seed), 2 * i as u128 + 1);
+        let tracker = scenario.predictor.as_ref().and_then(|p| {
+            match Tracker::new(p, &scenario.target, initial, cfg, sim, &mut rng) {
+                Ok(t) => Some(t),
+                Err(e) => {
+                    // Validation built the same tracker; stay defined anyway.
+                    warnings.push(format!(
+                        "predictor for {}: {e}; it flies on the truth",
+                        cfg.name
+                    ));
+                    None
+                }
+            }
+        });
+        uavs.push(UavRun {
             cfg,
             law: build_law(cfg),
             state: cfg.start,
-            rng: Pcg64::new(u128::from(sim.seed), 2 * i as u128 + 1),
+            rng,
             acc: MetricsAcc::new(
                 cfg.standoff_radius_m,
                 scenario.metrics.orbit_tolerance_m,
                 scenario.metrics.steady_state_from_s,
                 cfg.fov_radius_m,
             ),
-        })
-        .collect();
+            tracker,
+        });
+    }
     let every = sim.record_every_steps.max(1);
     let kept = sim.kept_samples();
     let mut trajectory = Vec::with_capacity(usize::try_from(kept).unwrap_or(0));
@@ -115,21 +141,47 @@ pub fn run(scenario: &Scenario) -> RunResult {
         let truth = target.state();
         let record = k % every == 0 || k == sim.steps;
         let mut row = Vec::with_capacity(if record { uavs.len() } else { 0 });
+        let plan_now = k % sim.planning_every_steps.max(1) == 0;
         for u in &mut uavs {
-            let rel_pos = u.state.pos - truth.pos;
-            let range_m = rel_pos.length();
-            let input = GuidanceInput {
-                rel_pos,
-                target_vel: truth.vel,
-                wind_vel,
-                uav: u.state,
-                limits: u.cfg.limits,
-                dt_s,
+            let range_m = (u.state.pos - truth.pos).length();
+            let (cmd, detected, reference_pos, track) = match u.tracker.as_mut() {
+                None => {
+                    let input = GuidanceInput {
+                        rel_pos: u.state.pos - truth.pos,
+                        target_vel: truth.vel,
+                        wind_vel,
+                        uav: u.state,
+                        limits: u.cfg.limits,
+                        dt_s,
+                    };
+                    let cmd: GuidanceCommand = u.law.command(&input);
+                    let pd = u.cfg.detection_probability;
+                    let in_fov = range_m <= u.cfg.fov_radius_m;
+                    let detected = in_fov && (pd >= 1.0 || u.rng.random::<f64>() < pd);
+                    (cmd, detected, truth.pos, None)
+                }
+                Some(tracker) => {
+                    let detected = tracker.look(k, dt_s, u.state.pos, truth.pos, &mut u.rng);
+                    if plan_now {
+                        tracker.plan(&u.state, &u.cfg.limits, &mut u.rng);
+                    }
+                    let steer = tracker.steer(u.state.pos);
+                    let (cmd, reference_pos) =
+                        steered_command(u.law.as_ref(), steer, u.cfg, u.state, wind_vel, dt_s);
+                    let est = tracker.estimate();
+                    let searching = matches!(steer, Steer::FlyTo(_));
+                    u.acc.tracked((est.mean - truth.pos).length(), searching);
+                    let track = TrackSample {
+                        estimate_pos: est.mean,
+                        estimate_vel: est.mean_vel,
+                        spread_m: est.spread_m,
+                        destination: tracker.destination(),
+                        searching,
+                    };
+                    (cmd, detected, reference_pos, Some(track))
+                }
             };
-            let cmd: GuidanceCommand = u.law.command(&input);
             let in_fov = u.acc.sample(t_s, range_m, cmd.feasible);
-            let pd = u.cfg.detection_probability;
-            let detected = in_fov && (pd >= 1.0 || u.rng.random::<f64>() < pd);
             if record {
                 row.push(UavSample {
                     pos: u.state.pos,
@@ -141,7 +193,8 @@ pub fn run(scenario: &Scenario) -> RunResult {
                     cmd_heading_rad: cmd.heading_rad,
                     cmd_speed_m_s: cmd.speed_m_s,
                     feasible: cmd.feasible,
-                    reference_pos: truth.pos,
+                    reference_pos,
+                    track,
                 });
             }
             if k < sim.steps {
@@ -163,6 +216,44 @@ pub fn run(scenario: &Scenario) -> RunResult {
         }
     }
     finish(scenario, warnings, &uavs, trajectory)
+}
+
+/// The command for a UAV with a predictor: its law about the estimate at the nominal speed,
+/// or straight to the destination at the maximum speed. Returns the reference point too.
+fn steered_command(
+    law: &dyn GuidanceLaw,
+    steer: Steer,
+    cfg: &UavConfig,
+    mut uav: standoff_guidance::UavState,
+    wind_vel: DVec2,
+    dt_s: f64,
+) -> (GuidanceCommand, DVec2) {
+    match steer {
+        Steer::Orbit { pos, vel } => {
+            uav.speed_m_s = cfg.start.speed_m_s;
+            let input = GuidanceInput {
+                rel_pos: uav.pos - pos,
+                target_vel: vel,
+                wind_vel,
+                uav,
+                limits: cfg.limits,
+                dt_s,
+            };
+            (law.command(&input), pos)
+        }
+        Steer::FlyTo(dest) => {
+            uav.speed_m_s = cfg.limits.speed_max_m_s;
+            let input = GuidanceInput {
+                rel_pos: uav.pos - dest,
+                target_vel: DVec2::ZERO,
+                wind_vel,
+                uav,
+                limits: cfg.limits,
+                dt_s,
+            };
+            (follow_course(dest - uav.pos, &input), dest)
+        }
+    }
 }
 
 /// A target that stays where it is: the fallback if a model cannot be built.
@@ -227,6 +318,10 @@ fn finish(
                     u.cfg.standoff_radius_m,
                 ),
                 fov_radius_m: u.cfg.fov_radius_m,
+                estimate_points: trajectory
+                    .iter()
+                    .filter_map(|s| s.uavs.get(i).and_then(|x| x.track).map(|t| t.estimate_pos))
+                    .collect(),
             })
             .collect(),
         target_path: trajectory.iter().map(|s| s.target_pos).collect(),

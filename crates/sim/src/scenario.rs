@@ -223,6 +223,45 @@ impl TargetSpec {
     }
 }
 
+/// How the particles of a [`PredictorSettings`] move.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum ParticleMotion {
+    /// On the target's road network with the target's own road motion model.
+    Road,
+    /// Nearly constant velocity in free space.
+    FreeSpace {
+        /// Acceleration noise per axis ((m/s)/sqrt(s)).
+        accel_noise_m_s_per_sqrt_s: f64,
+        /// Speed cap (m/s).
+        speed_max_m_s: f64,
+    },
+}
+
+/// `[predictor]`: particle prediction of the target and the destination choice (paper
+/// section 3), one predictor per UAV.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct PredictorSettings {
+    /// Number of particles N.
+    pub particles: usize,
+    /// Destination candidates M per planning cycle.
+    pub candidates: usize,
+    /// Resample when the effective sample size is below this share of N, in [0, 1].
+    pub resample_threshold: f64,
+    /// Detections farther than this many noise standard deviations from every particle
+    /// re-initialise the cloud around the measurement.
+    pub gate_sigmas: f64,
+    /// Standard deviation of the initial target position per axis (m).
+    pub initial_position_std_m: f64,
+    /// Standard deviation of the initial target velocity per axis (m/s, free space only).
+    pub initial_velocity_std_m_s: f64,
+    /// Particle motion.
+    pub motion: ParticleMotion,
+    /// The manoeuvres that bound the reachable region of the candidates.
+    pub reachable_model: standoff_predict::ReachableModel,
+}
+
 /// `[metrics]`.
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
@@ -248,6 +287,7 @@ pub struct Scenario {
     pub(crate) uavs: Vec<UavConfig>,
     pub(crate) target: TargetSpec,
     pub(crate) metrics: MetricsSettings,
+    pub(crate) predictor: Option<PredictorSettings>,
     pub(crate) sweep: Option<toml::Table>,
 }
 
@@ -285,6 +325,11 @@ impl Scenario {
     /// Metric settings.
     pub fn metrics(&self) -> &MetricsSettings {
         &self.metrics
+    }
+
+    /// The particle predictor settings, if the scenario has `[predictor]`.
+    pub fn predictor(&self) -> Option<&PredictorSettings> {
+        self.predictor.as_ref()
     }
 
     /// The raw `[sweep]` table (for `standoff sweep`), if the file has one.

@@ -6,6 +6,22 @@ use glam::DVec2;
 
 use crate::RunResult;
 
+/// A UAV's particle tracking at one sample (scenarios with `[predictor]`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub struct TrackSample {
+    /// Weighted mean of the particles after this sample's update (m).
+    pub estimate_pos: DVec2,
+    /// Weighted mean particle velocity (m/s).
+    pub estimate_vel: DVec2,
+    /// Weighted RMS distance of the particles from the mean (m).
+    pub spread_m: f64,
+    /// The destination of the last planning cycle (m), if one was chosen yet.
+    pub destination: Option<DVec2>,
+    /// The estimate is out of view and the UAV flies to the destination.
+    pub searching: bool,
+}
+
 /// One UAV at one sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
@@ -30,8 +46,11 @@ pub struct UavSample {
     pub cmd_speed_m_s: f64,
     /// The law could hold its field direction (the wind triangle had a solution).
     pub feasible: bool,
-    /// The point the law orbits (the true target position in this build).
+    /// The point the UAV steers by: the true target, the particle estimate it orbits, or
+    /// the destination it flies to.
     pub reference_pos: DVec2,
+    /// Particle tracking, for scenarios with a predictor.
+    pub track: Option<TrackSample>,
 }
 
 /// One sample of a run: the time, the target and every UAV.
@@ -62,11 +81,17 @@ fn num(out: &mut String, v: f64) {
 /// Columns: `t_s, target_x_m, target_y_m, target_vx_m_s, target_vy_m_s`, then for each UAV
 /// `i` (scenario order, 0-based) `uav{i}_x_m, uav{i}_y_m, uav{i}_heading_deg,
 /// uav{i}_speed_m_s, uav{i}_range_m, uav{i}_in_fov, uav{i}_detected,
-/// uav{i}_cmd_heading_deg, uav{i}_feasible, uav{i}_ref_x_m, uav{i}_ref_y_m`. Numbers have 6
-/// decimals, flags are `0`/`1`, line ends are `\n`. Deterministic: the same result gives
-/// the same bytes.
+/// uav{i}_cmd_heading_deg, uav{i}_feasible, uav{i}_ref_x_m, uav{i}_ref_y_m`; with a
+/// predictor also `uav{i}_est_x_m, uav{i}_est_y_m, uav{i}_est_spread_m, uav{i}_dest_x_m,
+/// uav{i}_dest_y_m, uav{i}_searching` (the destination fields are empty before the first
+/// plan). Numbers have 6 decimals, flags are `0`/`1`, line ends are `\n`. Deterministic: the
+/// same result gives the same bytes.
 pub fn trajectory_csv(result: &RunResult) -> String {
     let n_uavs = result.trajectory.first().map_or(0, |s| s.uavs.len());
+    let tracked = result
+        .trajectory
+        .first()
+        .is_some_and(|s| s.uavs.iter().any(|u| u.track.is_some()));
     let mut out = String::with_capacity(64 + result.trajectory.len() * (48 + 110 * n_uavs));
     out.push_str("t_s,target_x_m,target_y_m,target_vx_m_s,target_vy_m_s");
     for i in 0..n_uavs {
@@ -84,6 +109,18 @@ pub fn trajectory_csv(result: &RunResult) -> String {
             "ref_y_m",
         ] {
             let _ = write!(out, ",uav{i}_{col}");
+        }
+        if tracked {
+            for col in [
+                "est_x_m",
+                "est_y_m",
+                "est_spread_m",
+                "dest_x_m",
+                "dest_y_m",
+                "searching",
+            ] {
+                let _ = write!(out, ",uav{i}_{col}");
+            }
         }
     }
     out.push('\n');
@@ -117,6 +154,25 @@ pub fn trajectory_csv(result: &RunResult) -> String {
             for v in [u.reference_pos.x, u.reference_pos.y] {
                 out.push(',');
                 num(&mut out, v);
+            }
+            if tracked {
+                let t = u.track;
+                let dest = t.and_then(|t| t.destination);
+                for v in [
+                    t.map(|t| t.estimate_pos.x),
+                    t.map(|t| t.estimate_pos.y),
+                    t.map(|t| t.spread_m),
+                    dest.map(|d| d.x),
+                    dest.map(|d| d.y),
+                ] {
+                    out.push(',');
+                    num(&mut out, v.unwrap_or(f64::NAN));
+                }
+                out.push_str(if t.is_some_and(|t| t.searching) {
+                    ",1"
+                } else {
+                    ",0"
+                });
             }
         }
         out.push('\n');

@@ -5,4 +5,5 @@ mod common;
 mod determinism;
 mod prop3;
 mod scenarios;
+mod sweep;
 mod validation;

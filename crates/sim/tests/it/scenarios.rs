@@ -94,3 +94,17 @@ fn fig12_wind_at_airspeed_runs_to_the_end_flagged_and_finite() {
         assert!(u.metrics.fov_fraction.is_some());
     }
 }
+
+#[test]
+fn the_documented_example_is_valid() {
+    let doc = std::fs::read_to_string("../../docs/scenario-format.md").unwrap();
+    let start = doc.find("## Complete example").unwrap();
+    let block = &doc[start..];
+    let open = block.find("```toml\n").unwrap() + "```toml\n".len();
+    let close = block[open..].find("```").unwrap();
+    let text = &block[open..open + close];
+    let s = standoff_sim::parse_scenario(text, Path::new("docs/example.toml"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.uavs().len(), 2);
+    assert!(s.warnings.is_empty());
+}

@@ -1,0 +1,199 @@
+//! Particle tracking for one UAV: the predictor's cycle, the planning cycle, and where the
+//! UAV steers (paper section 3, standoff-predict).
+//!
+//! Each sample the UAV's predictor moves its particles by `dt_s` (from the second sample
+//! on), takes the sensor's look (a detection with Gaussian noise, or a miss: negative
+//! information), and resamples when the effective sample size is low. Every planning cycle
+//! it draws the destination candidates uniformly over the region the UAV can reach in one
+//! cycle, scores them (eq. 19, ties by eq. 20) against the particles **predicted to the end
+//! of the cycle** (when the UAV gets there), and keeps the best.
+//!
+//! Steering: while the particle estimate (weighted mean) is inside the UAV's field of view
+//! the target is being tracked, and the UAV's guidance law **orbits the estimate** at the
+//! standoff radius with the estimate's mean velocity as the target velocity (the paper's
+//! desired state: on the standoff circle about the estimated target). When the estimate is
+//! out of view the UAV is searching and **flies straight to the destination** (the
+//! reachable point most likely to see the target) at its maximum airspeed, the heading
+//! solved from the wind triangle. While orbiting, the law flies at the nominal speed
+//! (`speed_m_s` of the UAV).
+
+use glam::DVec2;
+use rand_pcg::Pcg64;
+use standoff_guidance::{UavLimits, UavState};
+use standoff_predict::{
+    Destination, Estimate, FreeSpaceMotion, Observation, ParticlePredictor, Planner,
+    PredictorConfig, ReachLimits, ReachableModel, ReachableRegion, SensorModel, SteeringMode,
+    TargetPrior, steering_mode,
+};
+use standoff_targets::TargetState;
+
+use crate::scenario::{ParticleMotion, PredictorSettings, SimSettings, TargetSpec, UavConfig};
+
+/// What the guidance does this sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Steer {
+    /// Orbit this point with the UAV's law, as a target moving at `vel`.
+    Orbit {
+        /// The estimated target position (m).
+        pos: DVec2,
+        /// The estimated target velocity (m/s).
+        vel: DVec2,
+    },
+    /// Fly straight to this point.
+    FlyTo(DVec2),
+}
+
+/// One UAV's predictor, planner and sensor.
+#[derive(Debug, Clone)]
+pub(crate) struct Tracker {
+    pf: ParticlePredictor,
+    planner: Planner,
+    sensor: SensorModel,
+    candidates: usize,
+    reachable_model: ReachableModel,
+    horizon_s: f64,
+    estimate: Estimate,
+    destination: Option<Destination>,
+}
+
+impl Tracker {
+    /// A tracker whose particles start from the target's state `initial` at t = 0, with
+    /// the prior's position and velocity spreads of `settings`.
+    ///
+    /// Errors: the predict crate's message for parameters it refuses.
+    pub(crate) fn new(
+        settings: &PredictorSettings,
+        target: &TargetSpec,
+        initial: TargetState,
+        uav: &UavConfig,
+        sim: &SimSettings,
+        rng: &mut Pcg64,
+    ) -> Result<Self, String> {
+        let prior = TargetPrior {
+            pos: initial.pos,
+            pos_std_m: settings.initial_position_std_m,
+            vel: initial.vel,
+            vel_std_m_s: settings.initial_velocity_std_m_s,
+        };
+        let config = PredictorConfig {
+            particle_count: settings.particles,
+            resample_threshold: settings.resample_threshold,
+            gate_sigmas: settings.gate_sigmas,
+        };
+        let pf = match (settings.motion, target) {
+            (
+                ParticleMotion::Road,
+                TargetSpec::Road {
+                    network, motion, ..
+                },
+            ) => ParticlePredictor::road(network.clone(), *motion, &prior, &config, rng),
+            (ParticleMotion::Road, _) => {
+                return Err("road particles need a road target".to_owned());
+            }
+            (
+                ParticleMotion::FreeSpace {
+                    accel_noise_m_s_per_sqrt_s,
+                    speed_max_m_s,
+                },
+                _,
+            ) => FreeSpaceMotion::new(accel_noise_m_s_per_sqrt_s, speed_max_m_s)
+                .and_then(|m| ParticlePredictor::free_space(m, &prior, &config, rng)),
+        }
+        .map_err(|e| e.to_string())?;
+        let sensor = SensorModel::new(
+            uav.fov_radius_m,
+            uav.detection_probability,
+            uav.measurement_noise_std_m,
+        )
+        .map_err(|e| e.to_string())?;
+        let estimate = pf.estimate();
+        Ok(Self {
+            pf,
+            planner: Planner::new(),
+            sensor,
+            candidates: settings.candidates,
+            reachable_model: settings.reachable_model,
+            horizon_s: sim.planning_every_steps as f64 * sim.dt_s,
+            estimate,
+            destination: None,
+        })
+    }
+
+    /// The look at sample `k` from `uav_pos` at a target truly at `target_pos`: predict by
+    /// `dt_s` (for `k > 0`), observe, update, resample if needed. Returns whether the
+    /// target was detected.
+    pub(crate) fn look(
+        &mut self,
+        k: u64,
+        dt_s: f64,
+        uav_pos: DVec2,
+        target_pos: DVec2,
+        rng: &mut Pcg64,
+    ) -> bool {
+        if k > 0 {
+            self.pf.predict(dt_s, rng);
+        }
+        let observation = self.sensor.observe(uav_pos, target_pos, rng);
+        self.pf.update(&self.sensor, uav_pos, &observation, rng);
+        self.pf.resample_if_needed(rng);
+        self.estimate = self.pf.estimate();
+        matches!(observation, Observation::Detection(_))
+    }
+
+    /// One planning cycle from the UAV's state: candidates over the region reachable in one
+    /// cycle, scored against the particles predicted to the end of the cycle. Keeps the
+    /// previous destination if the region cannot be built (it always can for validated
+    /// limits).
+    pub(crate) fn plan(&mut self, uav: &UavState, limits: &UavLimits, rng: &mut Pcg64) {
+        let reach = ReachLimits {
+            speed_min_m_s: limits.speed_min_m_s,
+            speed_max_m_s: limits.speed_max_m_s,
+            turn_rate_max_rad_s: limits.turn_rate_max_rad_s,
+            min_turn_radius_m: limits.min_turn_radius_m,
+        };
+        let Ok(region) = ReachableRegion::new(
+            uav.pos,
+            uav.heading_rad,
+            reach,
+            self.horizon_s,
+            self.reachable_model,
+        ) else {
+            return;
+        };
+        let mut ahead = self.pf.clone();
+        ahead.predict(self.horizon_s, rng);
+        if let Some(d) = self.planner.plan(
+            &ahead,
+            &region,
+            self.candidates,
+            self.sensor.fov_radius_m,
+            rng,
+        ) {
+            self.destination = Some(d);
+        }
+    }
+
+    /// Where to steer from `uav_pos` (see the module docs).
+    pub(crate) fn steer(&self, uav_pos: DVec2) -> Steer {
+        let orbit = Steer::Orbit {
+            pos: self.estimate.mean,
+            vel: self.estimate.mean_vel,
+        };
+        match steering_mode(self.estimate.mean, uav_pos, self.sensor.fov_radius_m) {
+            SteeringMode::OrbitDestination => orbit,
+            SteeringMode::FlyToDestination => {
+                self.destination.map_or(orbit, |d| Steer::FlyTo(d.pos))
+            }
+        }
+    }
+
+    /// The current estimate.
+    pub(crate) fn estimate(&self) -> &Estimate {
+        &self.estimate
+    }
+
+    /// The destination of the last planning cycle.
+    pub(crate) fn destination(&self) -> Option<DVec2> {
+        self.destination.map(|d| d.pos)
+    }
+}
