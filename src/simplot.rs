@@ -1,4 +1,4 @@
-//! From a simulator run to the data of a trajectory plot.
+//! From a simulator run (its [`standoff_sim::PlotData`]) to the data of a trajectory plot.
 
 use standoff_sim::{LawKind, RunResult, Scenario};
 
@@ -14,11 +14,16 @@ pub fn law_label(law: LawKind) -> &'static str {
     }
 }
 
+/// [`law_label`] for a law's scenario-file key; unknown keys are shown as they are.
+pub fn law_key_label(key: &str) -> String {
+    LawKind::from_key(key).map_or_else(|| key.to_owned(), |l| law_label(l).to_owned())
+}
+
 /// The plot of one run: every UAV's path (labelled with its name and law), the target's
-/// path, the standoff circles at the end, and the road map for road targets.
+/// path, the standoff circles about the target's last position, and the road map for road
+/// targets; titled with the scenario name and its wind.
 pub fn trajectory_plot(scenario: &Scenario, result: &RunResult) -> TrajectoryPlot {
     trajectory_plot_titled(
-        scenario,
         result,
         &format!("{}: UAV and target paths", panel_title(scenario)),
     )
@@ -39,36 +44,34 @@ pub fn panel_title(scenario: &Scenario) -> String {
 }
 
 /// [`trajectory_plot`] with a given title.
-pub fn trajectory_plot_titled(
-    scenario: &Scenario,
-    result: &RunResult,
-    title: &str,
-) -> TrajectoryPlot {
-    let uavs = scenario
-        .uavs()
-        .iter()
-        .enumerate()
-        .map(|(i, cfg)| UavTrack {
-            label: format!("{} ({})", cfg.name, law_label(cfg.law)),
-            path_m: result
-                .trajectory
-                .iter()
-                .filter_map(|s| s.uavs.get(i).map(|u| u.pos))
-                .collect(),
-            standoff_radius_m: cfg.standoff_radius_m,
-        })
-        .collect();
-    let roads_m = scenario
-        .target()
-        .road_network()
-        .map(|net| net.segments().collect())
-        .unwrap_or_default();
+pub fn trajectory_plot_titled(result: &RunResult, title: &str) -> TrajectoryPlot {
+    let plot = &result.plot;
     TrajectoryPlot {
         title: title.to_owned(),
-        uavs,
-        target_m: result.trajectory.iter().map(|s| s.target_pos).collect(),
+        uavs: plot
+            .uav_paths
+            .iter()
+            .map(|u| UavTrack {
+                label: format!("{} ({})", u.name, law_key_label(&u.law)),
+                path_m: u.points.clone(),
+                standoff_radius_m: u.standoff_circle.radius,
+            })
+            .collect(),
+        target_m: plot.target_path.clone(),
         estimate_m: Vec::new(),
-        roads_m,
+        roads_m: plot.roads.clone(),
         obstacles_m: Vec::new(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn law_labels() {
+        assert_eq!(law_key_label("tlvfg"), "T+LVFG");
+        assert_eq!(law_key_label("lvfg"), "LVFG");
+        assert_eq!(law_key_label("mystery"), "mystery");
     }
 }

@@ -42,7 +42,7 @@ fn run_file(path: &Path) -> Result<(TrajectoryPlot, Vec<String>, Vec<String>), C
         .and_then(|s| s.to_str())
         .unwrap_or("scenario")
         .to_owned();
-    let plot = trajectory_plot_titled(&scenario, &result, &panel_title(&scenario));
+    let plot = trajectory_plot_titled(&result, &panel_title(&scenario));
     let mut rows = Vec::new();
     for (i, cfg) in scenario.uavs().iter().enumerate() {
         let mut csv = Csv::new(&[]);

@@ -20,9 +20,9 @@ const EXPECTED: &[(&str, &[&str])] = &[
     (
         "empty_file.toml",
         &[
-            "sim: missing required key",
-            "target: missing required key",
-            "uavs: missing required key",
+            "sim: missing required section [sim]",
+            "target: missing required section [target]",
+            "uavs: missing required section [[uavs]]",
         ],
     ),
     (
@@ -46,9 +46,12 @@ const EXPECTED: &[(&str, &[&str])] = &[
     ),
     (
         "missing_target_section.toml",
-        &["target: missing required key"],
+        &["target: missing required section [target]"],
     ),
-    ("missing_uavs.toml", &["uavs: missing required key"]),
+    (
+        "missing_uavs.toml",
+        &["uavs: missing required section [[uavs]]"],
+    ),
     (
         "nan_radius.toml",
         &["uavs[0].standoff_radius_m: must be a finite number, got NaN (line 13)"],

@@ -4,6 +4,9 @@
 //! variable the test fails when the document differs from what the code measures now).
 
 use std::fs;
+use std::path::Path;
+
+use glam::DVec2;
 
 use serde_json::Value;
 use standoff::guidance::{asb_bound_tlvfg, asb_lvfg};
@@ -30,22 +33,90 @@ fn scenarios(prefix: &str) -> Vec<String> {
         .collect()
 }
 
+/// Peak turn rate (deg/s) that holding the circle of `radius_m` exactly needs (continuous
+/// time, counter-clockwise; clockwise is its mirror image): on the circle the relative
+/// velocity is tangent, the air velocity of length `speed_m_s` solves the wind triangle
+/// `air + wind - target = s * tangent` (eq. 9-10), and the heading rate is
+/// d(heading)/d(phi) * s / R. `None` when the triangle has no solution somewhere.
+fn needed_turn_rate_deg_s(
+    radius_m: f64,
+    speed_m_s: f64,
+    target_vel: DVec2,
+    wind_vel: DVec2,
+) -> Option<f64> {
+    const N: usize = 3600;
+    let c = wind_vel - target_vel;
+    let mut pts = Vec::with_capacity(N);
+    for i in 0..N {
+        let phi = std::f64::consts::TAU * i as f64 / N as f64;
+        let t = DVec2::new(-phi.sin(), phi.cos());
+        let tc = t.dot(c);
+        let disc = tc * tc - (c.length_squared() - speed_m_s * speed_m_s);
+        if disc < 0.0 {
+            return None;
+        }
+        let s = tc + disc.sqrt();
+        let air = s * t - c;
+        pts.push((s, air.y.atan2(air.x)));
+    }
+    let dphi = std::f64::consts::TAU / N as f64;
+    let mut peak = 0.0f64;
+    for i in 0..N {
+        let (s, h0) = pts[i];
+        let h1 = pts[(i + 1) % N].1;
+        let dh = (h1 - h0 + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+            - std::f64::consts::PI;
+        peak = peak.max((dh / dphi * s / radius_m).abs());
+    }
+    Some(peak.to_degrees())
+}
+
+/// The largest [`needed_turn_rate_deg_s`] of UAV `i` over the target velocities of the
+/// steady-state window, where `asb_m` and `standoff_rms_m` are measured ("n/a" when the
+/// wind triangle has no solution).
+fn needed_turn_rate(file: &str, i: usize) -> String {
+    let scenario = standoff::sim::load_scenario(Path::new(file)).unwrap();
+    let result = standoff::sim::run(&scenario);
+    let uav = &scenario.uavs()[i];
+    let from_s = scenario.metrics().steady_state_from_s;
+    let mut vels: Vec<DVec2> = result
+        .trajectory
+        .iter()
+        .filter(|s| s.t_s >= from_s)
+        .map(|s| s.target_vel)
+        .collect();
+    vels.dedup();
+    let mut peak = 0.0f64;
+    for v in vels {
+        match needed_turn_rate_deg_s(
+            uav.standoff_radius_m,
+            uav.start.speed_m_s,
+            v,
+            scenario.wind_vel(),
+        ) {
+            Some(r) => peak = peak.max(r),
+            None => return "n/a (wind triangle infeasible)".into(),
+        }
+    }
+    format!("{peak:.1}")
+}
+
 /// The measured table of one figure: one row per scenario file and UAV.
 fn table(prefix: &str) -> String {
     let mut t = String::from(
-        "| scenario | UAV | law | standoff_rms_m | asb_m | fov_fraction | time_to_orbit_s | flags |\n\
-         | --- | --- | --- | ---: | ---: | ---: | ---: | --- |\n",
+        "| scenario | UAV | law | standoff_rms_m | asb_m | fov_fraction | time_to_orbit_s | flags | turn rate the circle needs (deg/s) |\n\
+         | --- | --- | --- | ---: | ---: | ---: | ---: | --- | ---: |\n",
     );
     for file in scenarios(prefix) {
         let v = run_json(&file);
         let name = v["name"].as_str().unwrap_or("?").to_owned();
-        for block in uav_blocks(&v) {
+        for (i, block) in uav_blocks(&v).into_iter().enumerate() {
             let flags: Vec<&str> = block["flags"]
                 .as_array()
                 .map(|a| a.iter().filter_map(Value::as_str).collect())
                 .unwrap_or_default();
             t.push_str(&format!(
-                "| {name} | {} | {} | {} | {} | {} | {} | {} |\n",
+                "| {name} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
                 block["name"].as_str().unwrap_or("?"),
                 block["law"].as_str().unwrap_or("?"),
                 fmt(metric(block, "standoff_rms_m")),
@@ -57,6 +128,7 @@ fn table(prefix: &str) -> String {
                 } else {
                     flags.join(", ")
                 },
+                needed_turn_rate(&file, i),
             ));
         }
     }
@@ -141,6 +213,15 @@ fn results_md_holds_the_measured_numbers() {
         fs::write(&path, &doc).unwrap();
     }
     assert!(errors.is_empty(), "{}", errors.join("\n\n"));
+}
+
+#[test]
+fn needed_turn_rate_matches_the_plain_orbit() {
+    // No wind, still target: V^2 / R / V = V / R rad/s everywhere on the circle.
+    let r = needed_turn_rate_deg_s(30.0, 14.0, DVec2::ZERO, DVec2::ZERO).unwrap();
+    assert!((r - (14.0f64 / 30.0).to_degrees()).abs() < 1e-6, "{r}");
+    // Wind stronger than the airspeed: no solution.
+    assert!(needed_turn_rate_deg_s(30.0, 14.0, DVec2::ZERO, DVec2::new(15.0, 0.0)).is_none());
 }
 
 #[test]
