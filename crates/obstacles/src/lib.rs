@@ -28,6 +28,8 @@
 //! - [`plan_paper`] with [`PaperConfig`]: the paper's MEO forward search (eq. 20, Figure 10).
 //! - [`Planner`]: either, by value; [`Plan`]: the path plus warnings (start or goal inside an
 //!   obstacle, unreachable goal, fallback).
+//! - [`orbit_blockage`] / [`OrbitBlockage`]: where the standoff orbit runs through obstacles
+//!   and the point beyond them to rejoin it.
 //! - [`Path`] / [`PathPiece`]: lines and arcs with length, [`Path::direction_at_start`] and
 //!   [`Path::first_waypoint`] for guidance, [`Path::sample`] for plots and checks.
 //!
@@ -63,6 +65,7 @@ mod field;
 mod margin;
 mod merge;
 mod obstacle;
+mod orbit;
 mod paper;
 mod path;
 mod plan;
@@ -74,9 +77,15 @@ pub use field::ObstacleField;
 pub use margin::safety_margin_m;
 pub use merge::{enclosing_circle, merge_overlapping};
 pub use obstacle::Obstacle;
+pub use orbit::{OrbitBlockage, orbit_blockage};
 pub use paper::{PaperConfig, plan_paper};
 pub use path::{Path, PathPiece};
 pub use plan::{Plan, Planner};
 
 /// Re-export of parry2d-f64, so callers can build shapes for [`Obstacle::from_shape`].
 pub use parry2d_f64;
+
+/// The README's example, run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
