@@ -16,8 +16,13 @@
 //! crosses, are tested one by one. The cost per query is O(rows + particles in boundary
 //! cells): it does not grow with the number of particles inside the disc, which matters
 //! because the particles concentrate near the target and one field of view often holds
-//! most of them. The grid pitch is the build radius divided by `cells_per_radius`
-//! ([`DEFAULT_CELLS_PER_RADIUS`]), capped so the grid has at most
+//! most of them. Two shortcuts come first: a disc containing the particles' whole bounding
+//! box returns the total weight, a disc missing it returns zero.
+//!
+//! The grid pitch adapts to the cloud: it is chosen so that a cell would hold about 8
+//! particles if the particles filled their bounding box (so a dense cloud straddled by the
+//! disc boundary costs few exact tests), but never coarser than the build radius divided by
+//! `cells_per_radius` ([`DEFAULT_CELLS_PER_RADIUS`]), and the grid has at most
 //! `max(4096, 4 N)` cells.
 //!
 //! # Exactness
@@ -33,6 +38,31 @@ use glam::DVec2;
 
 /// Default grid resolution: cells per field-of-view radius.
 pub const DEFAULT_CELLS_PER_RADIUS: f64 = 16.0;
+
+/// Target number of particles per cell for the density rule of the grid pitch.
+const PARTICLES_PER_CELL: f64 = 8.0;
+
+/// Pitch `h` for which a `width x height` box holds about `cells` cells of `h x h`:
+/// the positive root of `(width / h + 1)(height / h + 1) = cells`. A box of zero area (all
+/// particles on one axis-parallel line or one point) gets the 1-D or a unit answer.
+fn pitch_for_cells(width: f64, height: f64, cells: f64) -> f64 {
+    let c = cells.max(1.0);
+    let area = width * height;
+    let perimeter = width + height;
+    if area > 0.0 {
+        let u =
+            (-perimeter + (perimeter * perimeter + 4.0 * area * (c - 1.0)).sqrt()) / (2.0 * area);
+        if u > 0.0 { 1.0 / u } else { 2.0 * perimeter }
+    } else if perimeter > 0.0 {
+        if c > 1.0 {
+            perimeter / (c - 1.0)
+        } else {
+            2.0 * perimeter
+        }
+    } else {
+        1.0
+    }
+}
 
 /// Relative slack on the squared radius used to classify cells (see the module docs).
 const RADIUS_SLACK: f64 = 1e-12;
@@ -55,6 +85,8 @@ const RADIUS_SLACK: f64 = 1e-12;
 #[derive(Debug, Clone, Default)]
 pub struct CoverageIndex {
     origin: DVec2,
+    /// Bounding box and total weight of the particles held.
+    bounds: CloudBounds,
     cell_m: f64,
     inv_cell: f64,
     nx: usize,
@@ -113,6 +145,95 @@ pub fn brute_force_weight_within(
         .sum()
 }
 
+/// Bounding box and total weight of the usable particles (finite position, finite positive
+/// weight). Answers, without an index, the disc queries whose disc contains the whole box
+/// (the total weight) or misses it (zero), with the same exactness as [`CoverageIndex`].
+/// [`crate::Planner`] uses it to skip building the index when every candidate's field of
+/// view holds all particles or none, the usual case while the target is tracked.
+///
+/// ```
+/// use glam::DVec2;
+/// use standoff_predict::coverage_index::CloudBounds;
+/// let pts = [DVec2::ZERO, DVec2::new(2.0, 1.0)];
+/// let b = CloudBounds::of(&pts, &[0.5, 0.5]);
+/// assert_eq!(b.trivial_weight(DVec2::new(1.0, 0.5), 10.0), Some(1.0));
+/// assert_eq!(b.trivial_weight(DVec2::new(50.0, 0.0), 10.0), Some(0.0));
+/// assert_eq!(b.trivial_weight(DVec2::new(0.0, 0.0), 1.0), None);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CloudBounds {
+    lo: DVec2,
+    hi: DVec2,
+    count: usize,
+    total_weight: f64,
+}
+
+impl Default for CloudBounds {
+    fn default() -> Self {
+        Self {
+            lo: DVec2::splat(f64::INFINITY),
+            hi: DVec2::splat(f64::NEG_INFINITY),
+            count: 0,
+            total_weight: 0.0,
+        }
+    }
+}
+
+impl CloudBounds {
+    /// Bounds of the usable pairs of `positions` and `weights` (beyond the shorter slice
+    /// ignored).
+    pub fn of(positions: &[DVec2], weights: &[f64]) -> Self {
+        let mut b = Self::default();
+        for (&p, &w) in positions.iter().zip(weights) {
+            if usable(p, w) {
+                b.lo = b.lo.min(p);
+                b.hi = b.hi.max(p);
+                b.count += 1;
+                b.total_weight += w;
+            }
+        }
+        b
+    }
+
+    /// Number of usable particles.
+    pub fn count(&self) -> usize {
+        self.count
+    }
+
+    /// Their total weight.
+    pub fn total_weight(&self) -> f64 {
+        self.total_weight
+    }
+
+    /// Lower and upper corner of the bounding box (infinite, inverted corners when empty).
+    pub fn corners(&self) -> (DVec2, DVec2) {
+        (self.lo, self.hi)
+    }
+
+    /// The weight within the disc when it follows from the box alone: `Some(total)` when
+    /// the disc contains the box, `Some(0)` when it misses it (also for no particles, a NaN
+    /// or negative radius, a non-finite centre), `Some(total)` for an infinite radius, and
+    /// `None` when the disc boundary crosses the box.
+    pub fn trivial_weight(&self, center: DVec2, radius_m: f64) -> Option<f64> {
+        if self.count == 0 || radius_m.is_nan() || radius_m < 0.0 || !center.is_finite() {
+            return Some(0.0);
+        }
+        if radius_m.is_infinite() {
+            return Some(self.total_weight);
+        }
+        let r2 = radius_m * radius_m;
+        let far = (center - self.lo).abs().max((self.hi - center).abs());
+        if far.length_squared() <= r2 * (1.0 - RADIUS_SLACK) {
+            return Some(self.total_weight);
+        }
+        let near = (self.lo - center).max(center - self.hi).max(DVec2::ZERO);
+        if near.length_squared() > r2 * (1.0 + RADIUS_SLACK) {
+            return Some(0.0);
+        }
+        None
+    }
+}
+
 impl CoverageIndex {
     /// Builds the index for discs of radius about `fov_radius_m`, with the default
     /// resolution. Pairs of `positions` and `weights` beyond the shorter slice are ignored,
@@ -156,6 +277,7 @@ impl CoverageIndex {
         self.cum.clear();
         self.cell_start.clear();
         self.total_weight = 0.0;
+        self.bounds = CloudBounds::default();
         if n == 0 {
             self.nx = 0;
             self.ny = 0;
@@ -170,15 +292,16 @@ impl CoverageIndex {
         } else {
             DEFAULT_CELLS_PER_RADIUS
         };
-        let mut cell = if fov_radius_m.is_finite() && fov_radius_m > 0.0 {
-            fov_radius_m / per_radius
-        } else {
-            span / 64.0
-        };
-        if !(cell.is_finite() && cell > 0.0) {
-            cell = 1.0;
+        // Pitch: fine enough that a cell holds about PARTICLES_PER_CELL particles if the
+        // cloud filled its bounding box, and never coarser than the radius rule.
+        let mut cell = pitch_for_cells(extent.x, extent.y, n as f64 / PARTICLES_PER_CELL);
+        if fov_radius_m.is_finite() && fov_radius_m > 0.0 {
+            cell = cell.min(fov_radius_m / per_radius);
         }
-        // Do not let the grid be much finer than the particle cloud warrants.
+        if !(cell.is_finite() && cell > 0.0) {
+            cell = if span > 0.0 { span } else { 1.0 };
+        }
+        // Never more than max(4096, 4 N) cells.
         let max_cells = (4 * n).max(4096) as f64;
         let cells_for = |c: f64| ((extent.x / c).floor() + 1.0) * ((extent.y / c).floor() + 1.0);
         while cells_for(cell) > max_cells {
@@ -196,33 +319,37 @@ impl CoverageIndex {
         self.margin_m = 1e-9 * (span + cell + lo.abs().max_element() + hi.abs().max_element());
 
         // Counting sort by cell, row-major.
+        let inv = self.inv_cell;
+        let cells = nx * ny;
         self.cell_of.clear();
-        self.cell_start.resize(nx * ny + 1, 0);
-        for &i in &self.accepted {
+        self.cell_of.extend(self.accepted.iter().map(|&i| {
             let p = positions[i as usize];
-            let ix = (((p.x - lo.x) * self.inv_cell) as usize).min(nx - 1);
-            let iy = (((p.y - lo.y) * self.inv_cell) as usize).min(ny - 1);
-            let c = iy * nx + ix;
-            self.cell_of.push(c as u32);
-            self.cell_start[c + 1] += 1;
+            let ix = (((p.x - lo.x) * inv) as usize).min(nx - 1);
+            let iy = (((p.y - lo.y) * inv) as usize).min(ny - 1);
+            (iy * nx + ix) as u32
+        }));
+        self.cell_start.resize(cells + 1, 0);
+        let counts = &mut self.cell_start[..];
+        for &c in &self.cell_of {
+            counts[c as usize + 1] += 1;
         }
-        for c in 0..nx * ny {
-            self.cell_start[c + 1] += self.cell_start[c];
+        for c in 0..cells {
+            counts[c + 1] += counts[c];
         }
+        self.cursor.clear();
+        self.cursor.extend_from_slice(&self.cell_start[..cells]);
         self.xs.resize(n, 0.0);
         self.ys.resize(n, 0.0);
         self.ws.resize(n, 0.0);
-        // Scatter with a running cursor per cell.
-        self.cursor.clear();
-        self.cursor.extend_from_slice(&self.cell_start[..nx * ny]);
-        for (k, &i) in self.accepted.iter().enumerate() {
-            let c = self.cell_of[k] as usize;
-            let slot = self.cursor[c] as usize;
-            self.cursor[c] += 1;
+        let (xs, ys, ws) = (&mut self.xs[..], &mut self.ys[..], &mut self.ws[..]);
+        let cursor = &mut self.cursor[..];
+        for (&i, &c) in self.accepted.iter().zip(&self.cell_of) {
+            let slot = cursor[c as usize] as usize;
+            cursor[c as usize] += 1;
             let p = positions[i as usize];
-            self.xs[slot] = p.x;
-            self.ys[slot] = p.y;
-            self.ws[slot] = weights[i as usize];
+            xs[slot] = p.x;
+            ys[slot] = p.y;
+            ws[slot] = weights[i as usize];
         }
         self.cum.reserve(n + 1);
         let mut acc = 0.0;
@@ -232,6 +359,12 @@ impl CoverageIndex {
             self.cum.push(acc);
         }
         self.total_weight = acc;
+        self.bounds = CloudBounds {
+            lo,
+            hi,
+            count: n,
+            total_weight: acc,
+        };
     }
 
     /// Number of particles held (those with finite position and positive weight).
@@ -270,11 +403,8 @@ impl CoverageIndex {
     /// A NaN or negative radius or a non-finite centre gives `0`; an infinite radius gives
     /// the total weight.
     pub fn weight_within(&self, center: DVec2, radius_m: f64) -> f64 {
-        if self.is_empty() || radius_m.is_nan() || radius_m < 0.0 || !center.is_finite() {
-            return 0.0;
-        }
-        if radius_m.is_infinite() {
-            return self.total_weight;
+        if let Some(w) = self.bounds.trivial_weight(center, radius_m) {
+            return w;
         }
         let r2 = radius_m * radius_m;
         let r2_in = r2 * (1.0 - RADIUS_SLACK);

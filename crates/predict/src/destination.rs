@@ -28,7 +28,7 @@
 use glam::DVec2;
 use rand_pcg::Pcg64;
 
-use crate::coverage_index::{CoverageIndex, DEFAULT_CELLS_PER_RADIUS};
+use crate::coverage_index::{CloudBounds, CoverageIndex, DEFAULT_CELLS_PER_RADIUS};
 use crate::predictor::ParticlePredictor;
 use crate::reachable::ReachableRegion;
 
@@ -127,7 +127,8 @@ pub fn steering_mode(estimate_pos: DVec2, uav_pos: DVec2, fov_radius_m: f64) -> 
 }
 
 /// One planning cycle's destination selection with reusable buffers: samples candidates
-/// over the reachable region, indexes the particles ([`CoverageIndex`]), scores every
+/// over the reachable region, indexes the particles ([`CoverageIndex`]; skipped when the
+/// particles' bounding box alone decides every candidate, [`CloudBounds`]), scores every
 /// candidate by eq. 19 and picks by eq. 20.
 #[derive(Debug, Clone)]
 pub struct Planner {
@@ -171,16 +172,33 @@ impl Planner {
         rng: &mut Pcg64,
     ) -> Option<Destination> {
         region.sample_into(candidate_count, rng, &mut self.candidates);
-        self.index.rebuild(
-            predictor.positions(),
-            predictor.weights(),
-            fov_radius_m,
-            self.cells_per_radius,
-        );
-        let index = &self.index;
-        let best = choose_destination(&self.candidates, region.uav_pos(), |c| {
-            index.fraction_within(c, fov_radius_m)
-        })?;
+        let (positions, weights) = (predictor.positions(), predictor.weights());
+        let bounds = CloudBounds::of(positions, weights);
+        let total = bounds.total_weight();
+        let share = |w: f64| {
+            if total > 0.0 {
+                (w / total).clamp(0.0, 1.0)
+            } else {
+                0.0
+            }
+        };
+        let all_trivial = self
+            .candidates
+            .iter()
+            .all(|&c| bounds.trivial_weight(c, fov_radius_m).is_some());
+        let best = if all_trivial {
+            // Every field of view holds all particles or none: no index needed.
+            choose_destination(&self.candidates, region.uav_pos(), |c| {
+                share(bounds.trivial_weight(c, fov_radius_m).unwrap_or(0.0))
+            })?
+        } else {
+            self.index
+                .rebuild(positions, weights, fov_radius_m, self.cells_per_radius);
+            let index = &self.index;
+            choose_destination(&self.candidates, region.uav_pos(), |c| {
+                index.fraction_within(c, fov_radius_m)
+            })?
+        };
         if best.score > 0.0 {
             return Some(best);
         }
@@ -198,7 +216,9 @@ impl Planner {
         &self.candidates
     }
 
-    /// The coverage index of the last [`Planner::plan`].
+    /// The coverage index of the last [`Planner::plan`] that needed one (plans where every
+    /// candidate's field of view holds all particles or none skip it, see
+    /// [`CloudBounds`]).
     pub fn index(&self) -> &CoverageIndex {
         &self.index
     }

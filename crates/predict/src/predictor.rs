@@ -124,6 +124,7 @@ enum Kind {
     Free {
         motion: FreeSpaceMotion,
         vel: Vec<DVec2>,
+        scratch_vel: Vec<DVec2>,
     },
     Road {
         network: Arc<RoadNetwork>,
@@ -133,6 +134,8 @@ enum Kind {
         base_speed: Vec<f64>,
         /// Speed actually driven in the last step, m/s.
         speed: Vec<f64>,
+        scratch_lanes: Vec<RoadPosition>,
+        scratch_speed: Vec<f64>,
     },
 }
 
@@ -167,6 +170,7 @@ pub struct ParticlePredictor {
     prior: TargetPrior,
     config: PredictorConfig,
     scratch_idx: Vec<usize>,
+    scratch_pos: Vec<DVec2>,
 }
 
 fn validate(prior: &TargetPrior, config: &PredictorConfig) -> Result<(), PredictError> {
@@ -180,6 +184,13 @@ fn validate(prior: &TargetPrior, config: &PredictorConfig) -> Result<(), Predict
     crate::error::probability("resample_threshold", config.resample_threshold)?;
     positive("gate_sigmas", config.gate_sigmas)?;
     Ok(())
+}
+
+/// Replaces `v` by `v[idx[k]]`, using `scratch` as the second buffer.
+fn gather<T: Copy>(v: &mut Vec<T>, scratch: &mut Vec<T>, idx: &[usize]) {
+    scratch.clear();
+    scratch.extend(idx.iter().map(|&i| v[i]));
+    std::mem::swap(v, scratch);
 }
 
 /// A standard normal 2-vector.
@@ -208,12 +219,14 @@ impl ParticlePredictor {
             kind: Kind::Free {
                 motion,
                 vel: vec![DVec2::ZERO; n],
+                scratch_vel: Vec::new(),
             },
             pos: vec![DVec2::ZERO; n],
             weights: vec![1.0 / n as f64; n],
             prior: *prior,
             config: *config,
             scratch_idx: Vec::new(),
+            scratch_pos: Vec::new(),
         };
         pf.redraw(prior.pos, prior.pos_std_m, prior.vel, rng);
         Ok(pf)
@@ -247,12 +260,15 @@ impl ParticlePredictor {
                 lanes: vec![start; n],
                 base_speed: vec![0.0; n],
                 speed: vec![0.0; n],
+                scratch_lanes: Vec::new(),
+                scratch_speed: Vec::new(),
             },
             pos: vec![DVec2::ZERO; n],
             weights: vec![1.0 / n as f64; n],
             prior: *prior,
             config: *config,
             scratch_idx: Vec::new(),
+            scratch_pos: Vec::new(),
         };
         pf.redraw(prior.pos, prior.pos_std_m, prior.vel, rng);
         Ok(pf)
@@ -265,7 +281,7 @@ impl ParticlePredictor {
         let n = self.pos.len();
         let vel_std = self.prior.vel_std_m_s;
         match &mut self.kind {
-            Kind::Free { motion, vel: v } => {
+            Kind::Free { motion, vel: v, .. } => {
                 for (p, v) in self.pos.iter_mut().zip(v.iter_mut()) {
                     *p = center + std_m * normal2(rng);
                     let draw = if vel_std > 0.0 {
@@ -282,6 +298,7 @@ impl ParticlePredictor {
                 lanes,
                 base_speed,
                 speed,
+                ..
             } => {
                 let dir = if vel.length_squared() > 0.0 && vel.is_finite() {
                     Some(vel)
@@ -355,7 +372,7 @@ impl ParticlePredictor {
             return;
         }
         match &mut self.kind {
-            Kind::Free { motion, vel } => {
+            Kind::Free { motion, vel, .. } => {
                 let std = motion.accel_std(dt_s);
                 for (p, v) in self.pos.iter_mut().zip(vel.iter_mut()) {
                     motion.step(p, v, dt_s, std, rng);
@@ -367,6 +384,7 @@ impl ParticlePredictor {
                 lanes,
                 base_speed,
                 speed,
+                ..
             } => {
                 let inv_dt = 1.0 / dt_s;
                 for i in 0..self.pos.len() {
@@ -442,17 +460,32 @@ impl ParticlePredictor {
         None
     }
 
-    fn apply_miss(&mut self, sensor: &SensorModel, uav_pos: DVec2) -> f64 {
+    /// Total weight after a miss, without changing the weights.
+    fn weight_after_miss(&self, sensor: &SensorModel, uav_pos: DVec2) -> f64 {
         let r2 = sensor.fov_radius_m * sensor.fov_radius_m;
         let keep = 1.0 - sensor.detection_probability;
-        let mut total = 0.0;
+        self.pos
+            .iter()
+            .zip(&self.weights)
+            .map(|(&p, &w)| {
+                if (p - uav_pos).length_squared() <= r2 {
+                    w * keep
+                } else {
+                    w
+                }
+            })
+            .sum()
+    }
+
+    /// Multiplies the weights of particles in view by `1 - P_d`.
+    fn apply_miss(&mut self, sensor: &SensorModel, uav_pos: DVec2) {
+        let r2 = sensor.fov_radius_m * sensor.fov_radius_m;
+        let keep = 1.0 - sensor.detection_probability;
         for (p, w) in self.pos.iter().zip(self.weights.iter_mut()) {
             if (*p - uav_pos).length_squared() <= r2 {
                 *w *= keep;
             }
-            total += *w;
         }
-        total
     }
 
     fn update_miss(
@@ -461,21 +494,20 @@ impl ParticlePredictor {
         uav_pos: DVec2,
         rng: &mut Pcg64,
     ) -> Option<Reinitialisation> {
-        let before = self.estimate();
-        let total = self.apply_miss(sensor, uav_pos);
-        if total > 0.0 && total.is_finite() {
+        let usable = |t: f64| t > 0.0 && t.is_finite();
+        if usable(self.weight_after_miss(sensor, uav_pos)) {
+            self.apply_miss(sensor, uav_pos);
             self.normalise();
             return None;
         }
+        let before = self.estimate();
         let std = before.spread_m + sensor.fov_radius_m;
         self.redraw(before.mean, std, before.mean_vel, rng);
-        let total = self.apply_miss(sensor, uav_pos);
-        if total > 0.0 && total.is_finite() {
+        if usable(self.weight_after_miss(sensor, uav_pos)) {
+            self.apply_miss(sensor, uav_pos);
             self.normalise();
             Some(Reinitialisation::Widened)
         } else {
-            let n = self.pos.len() as f64;
-            self.weights.fill(1.0 / n);
             Some(Reinitialisation::UniformWeights)
         }
     }
@@ -498,22 +530,22 @@ impl ParticlePredictor {
         let n = self.pos.len();
         let mut idx = std::mem::take(&mut self.scratch_idx);
         systematic_resample_into(&self.weights, n, rng, &mut idx);
-        fn gather<T: Copy>(v: &mut Vec<T>, idx: &[usize]) {
-            let out: Vec<T> = idx.iter().map(|&i| v[i]).collect();
-            *v = out;
-        }
-        gather(&mut self.pos, &idx);
+        gather(&mut self.pos, &mut self.scratch_pos, &idx);
         match &mut self.kind {
-            Kind::Free { vel, .. } => gather(vel, &idx),
+            Kind::Free {
+                vel, scratch_vel, ..
+            } => gather(vel, scratch_vel, &idx),
             Kind::Road {
                 lanes,
                 base_speed,
                 speed,
+                scratch_lanes,
+                scratch_speed,
                 ..
             } => {
-                gather(lanes, &idx);
-                gather(base_speed, &idx);
-                gather(speed, &idx);
+                gather(lanes, scratch_lanes, &idx);
+                gather(base_speed, scratch_speed, &idx);
+                gather(speed, scratch_speed, &idx);
             }
         }
         self.weights.fill(1.0 / n as f64);
@@ -535,14 +567,24 @@ impl ParticlePredictor {
     /// Weighted mean position and velocity, spread (weighted RMS distance from the mean)
     /// and effective sample size.
     pub fn estimate(&self) -> Estimate {
-        let mut mean = DVec2::ZERO;
+        // One pass, relative to the first particle (keeps the variance free of cancellation
+        // far from the origin).
+        let origin = self.pos.first().copied().unwrap_or(DVec2::ZERO);
+        let (mut sum_w, mut sum_w2, mut sum_d, mut sum_d2) = (0.0, 0.0, DVec2::ZERO, 0.0);
         for (&p, &w) in self.pos.iter().zip(&self.weights) {
-            mean += w * p;
+            let d = p - origin;
+            sum_w += w;
+            sum_w2 += w * w;
+            sum_d += w * d;
+            sum_d2 += w * d.length_squared();
         }
-        let mut var = 0.0;
-        for (&p, &w) in self.pos.iter().zip(&self.weights) {
-            var += w * (p - mean).length_squared();
-        }
+        let usable = sum_w > 0.0 && sum_w.is_finite();
+        let (mean_rel, var) = if usable {
+            let m = sum_d / sum_w;
+            (m, sum_d2 / sum_w - m.length_squared())
+        } else {
+            (DVec2::ZERO, 0.0)
+        };
         let mut mean_vel = DVec2::ZERO;
         match &self.kind {
             Kind::Free { vel, .. } => {
@@ -562,10 +604,18 @@ impl ParticlePredictor {
             }
         }
         Estimate {
-            mean,
-            mean_vel,
+            mean: origin + mean_rel,
+            mean_vel: if usable {
+                mean_vel / sum_w
+            } else {
+                DVec2::ZERO
+            },
             spread_m: var.max(0.0).sqrt(),
-            ess: self.effective_sample_size(),
+            ess: if usable && sum_w2 > 0.0 {
+                sum_w * sum_w / sum_w2
+            } else {
+                0.0
+            },
         }
     }
 }
