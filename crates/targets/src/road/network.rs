@@ -66,6 +66,8 @@ pub(super) struct Edge {
     pub(super) a: usize,
     pub(super) b: usize,
     pub(super) length_m: f64,
+    /// Bounding box of the segment (for pruning closest-point searches).
+    pub(super) bbox: (DVec2, DVec2),
     /// Lane `a -> b`, if driven that way.
     pub(super) forward: Option<usize>,
     /// Lane `b -> a`, if driven that way.
@@ -243,6 +245,7 @@ impl RoadNetwork {
                 a: d.a,
                 b: d.b,
                 length_m,
+                bbox: (pa.min(pb), pa.max(pb)),
                 forward,
                 backward,
             });
@@ -469,6 +472,11 @@ impl RoadNetwork {
         }
         let mut best = (f64::INFINITY, 0);
         for (k, e) in self.edges.iter().enumerate() {
+            // The distance to the bounding box bounds the distance to the segment below.
+            let outside = (e.bbox.0 - p).max(p - e.bbox.1).max(DVec2::ZERO);
+            if outside.length_squared() >= best.0 * best.0 {
+                continue;
+            }
             let d = segment_point_distance(self.nodes[e.a], self.nodes[e.b], p);
             if d < best.0 {
                 best = (d, k);
