@@ -113,3 +113,22 @@ proptest! {
         let _ = RoadNetwork::from_toml_str(&text);
     }
 }
+
+proptest! {
+    #[test]
+    fn closest_is_the_nearest_road_point(x in -1500.0..1500.0f64, y in -1500.0..1500.0f64) {
+        let net = kouvola();
+        let p = DVec2::new(x, y);
+        let brute = net
+            .segments()
+            .map(|(a, b)| segment_distance(a, b, p))
+            .fold(f64::INFINITY, f64::min);
+        let found = net.point(&net.closest(p)).distance(p);
+        prop_assert!((found - brute).abs() < 1e-9, "{found} vs {brute}");
+    }
+}
+
+fn kouvola() -> &'static RoadNetwork {
+    static NET: std::sync::OnceLock<RoadNetwork> = std::sync::OnceLock::new();
+    NET.get_or_init(|| RoadNetwork::from_geojson_str(crate::KOUVOLA_GEOJSON, None).unwrap())
+}
