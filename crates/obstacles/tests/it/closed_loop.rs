@@ -61,7 +61,7 @@ fn circle_field(circles: &[Circle]) -> ObstacleField {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(60))]
+    #![proptest_config(crate::common::config(60))]
 
     #[test]
     fn flown_segments_never_enter_an_obstacle(

@@ -78,3 +78,27 @@ pub fn path_clearance(path: &Path, circles: &[Circle]) -> f64 {
     }
     worst
 }
+
+/// Proptest configuration: `cases` cases from a fixed seed, so every run tests the same
+/// inputs (no flaky CI), and no regression files written into the source tree.
+/// `PROPTEST_RNG_SEED=<u64>` explores other inputs, `PROPTEST_CASES=<n>` more of them.
+pub fn config(cases: u32) -> ProptestConfig {
+    use proptest::test_runner::RngSeed;
+    let default = ProptestConfig::default();
+    let rng_seed = match default.rng_seed {
+        RngSeed::Random => RngSeed::Fixed(0x0b57_ac1e),
+        fixed => fixed,
+    };
+    let cases = if std::env::var_os("PROPTEST_CASES").is_some() {
+        default.cases
+    } else {
+        cases
+    };
+    ProptestConfig {
+        cases,
+        rng_seed,
+        failure_persistence: None,
+        max_global_rejects: 1 << 20,
+        ..default
+    }
+}

@@ -6,7 +6,7 @@ use proptest::prelude::*;
 use standoff_obstacles::{PaperConfig, plan_exact, plan_paper};
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(300))]
+    #![proptest_config(crate::common::config(300))]
 
     #[test]
     fn planned_paths_avoid_obstacles_and_exact_is_shortest(
