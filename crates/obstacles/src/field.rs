@@ -1,7 +1,9 @@
 //! The obstacle field: every no-fly zone of a scenario, what is known at a time, and the
 //! signed clearance of flown segments.
 
+use crate::error::PlanError;
 use crate::obstacle::Obstacle;
+use crate::plan::{Plan, Planner};
 use glam::DVec2;
 use standoff_geometry::Circle;
 
@@ -77,6 +79,32 @@ impl ObstacleField {
             .into_iter()
             .map(|c| Circle::new(c.center, c.radius + m))
             .collect()
+    }
+
+    /// One planning cycle: plans with `planner` from `uav_pos` to `goal` around the
+    /// obstacles known at `t_s`, inflated by `margin_m` ([`ObstacleField::planning_circles`]).
+    /// The UAV then steers along [`crate::Path::direction_at_start`] until the next cycle.
+    ///
+    /// Errors: a non-finite `uav_pos`, `goal` or margin.
+    ///
+    /// ```
+    /// use standoff_obstacles::{Obstacle, ObstacleField, Planner};
+    /// use glam::DVec2;
+    /// let field = ObstacleField::new(vec![Obstacle::circle(DVec2::new(50.0, 0.0), 10.0).unwrap()]);
+    /// let plan = field.plan(&Planner::Exact, DVec2::ZERO, DVec2::new(100.0, 0.0), 0.0, 5.0).unwrap();
+    /// assert!(!plan.is_direct());
+    /// let later = field.plan(&Planner::Exact, DVec2::ZERO, DVec2::new(0.0, 100.0), 0.0, 5.0).unwrap();
+    /// assert!(later.is_direct());
+    /// ```
+    pub fn plan(
+        &self,
+        planner: &Planner,
+        uav_pos: DVec2,
+        goal: DVec2,
+        t_s: f64,
+        margin_m: f64,
+    ) -> Result<Plan, PlanError> {
+        planner.plan(uav_pos, goal, &self.planning_circles(t_s, margin_m))
     }
 
     /// Signed clearance (m) of the flown segment `a`-`b` from the real shapes of the

@@ -32,6 +32,12 @@ pub struct Plan {
 }
 
 impl Plan {
+    /// Whether the path is a single straight leg to the goal (no obstacle in the way, start
+    /// and goal outside): guidance can fly its own law; otherwise it should follow the plan.
+    pub fn is_direct(&self) -> bool {
+        !self.start_inside && matches!(self.path.pieces.as_slice(), [crate::PathPiece::Line { .. }])
+    }
+
     /// Whether anything unusual happened (start or goal inside, unreachable, fallback).
     pub fn has_warnings(&self) -> bool {
         self.start_inside || self.goal_inside || !self.reachable || self.fallback_to_exact

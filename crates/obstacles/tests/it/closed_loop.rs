@@ -25,19 +25,40 @@ fn fly(
     planner: Planner,
     turn_rate: f64,
     start: DVec2,
-    mut heading: f64,
+    heading: f64,
     goal: DVec2,
+) -> (f64, bool) {
+    fly_to(
+        field,
+        planner,
+        turn_rate,
+        start,
+        heading,
+        |_| goal,
+        SPEED_M_S * DT_S,
+    )
+}
+
+/// As [`fly`], to a goal that moves with time; stops within `reach_m` of it.
+fn fly_to(
+    field: &ObstacleField,
+    planner: Planner,
+    turn_rate: f64,
+    start: DVec2,
+    mut heading: f64,
+    goal_at: impl Fn(f64) -> DVec2,
+    reach_m: f64,
 ) -> (f64, bool) {
     let margin = safety_margin_m(SPEED_M_S, turn_rate, DT_S);
     let mut pos = start;
     let mut worst = f64::INFINITY;
     for k in 0..400 {
         let t_s = k as f64 * DT_S;
-        if pos.distance(goal) <= SPEED_M_S * DT_S {
+        let goal = goal_at(t_s);
+        if pos.distance(goal) <= reach_m {
             return (worst, true);
         }
-        let circles = field.planning_circles(t_s, margin);
-        let plan = planner.plan(pos, goal, &circles).unwrap();
+        let plan = field.plan(&planner, pos, goal, t_s, margin).unwrap();
         let desired = plan
             .path
             .direction_at_start()
@@ -128,4 +149,30 @@ fn polygon_zone_is_avoided() {
     );
     assert!(reached);
     assert!(clearance >= 0.0, "clearance {clearance}");
+}
+
+/// Figure 15 (b)'s layout: the UAV at (500, 200) heading north chases a target leaving
+/// (-200, 100) at 5 m/s heading -45 deg, past the three obstacles; the goal moves every
+/// sample, and the flown segments still keep out of the obstacles.
+#[test]
+fn fig15b_chase_past_the_obstacles_keeps_clear() {
+    let field = ObstacleField::new(vec![
+        Obstacle::circle(DVec2::new(10.0, 40.0), 45.0).unwrap(),
+        Obstacle::circle(DVec2::new(110.0, 30.0), 50.0).unwrap(),
+        Obstacle::circle(DVec2::new(68.0, 140.0), 50.0).unwrap(),
+    ]);
+    let target = |t_s: f64| DVec2::new(-200.0, 100.0) + DVec2::from_angle(-PI / 4.0) * 5.0 * t_s;
+    for planner in [Planner::Exact, Planner::Paper(PaperConfig::default())] {
+        let (clearance, reached) = fly_to(
+            &field,
+            planner,
+            30f64.to_radians(),
+            DVec2::new(500.0, 200.0),
+            PI / 2.0,
+            target,
+            30.0,
+        );
+        assert!(reached, "{planner:?}");
+        assert!(clearance >= 0.0, "{planner:?}: clearance {clearance}");
+    }
 }
