@@ -3,6 +3,7 @@
 
 mod common;
 mod determinism;
+mod predictor;
 mod prop3;
 mod scenarios;
 mod sweep;

@@ -92,14 +92,25 @@ fn seeds_change_the_results_and_the_swept_value_is_flown() {
     let p = plan(SWEEP).unwrap();
     let r = run_sweep(&p, Shard::WHOLE, &|| {});
     let csv = r.runs_csv();
-    let rows: Vec<Vec<&str>> = csv.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
     // Different seeds of one point differ (NCV target noise), so the seed reaches the run.
     assert_ne!(rows[0][5..], rows[1][5..]);
     // The same run through standoff_sim::run gives the same metrics text.
     let direct = standoff_sim::run(&p.scenario_of_run(7).unwrap());
-    let rms = direct.summary.uavs[1].metrics.standoff_rms_m.unwrap().to_string();
+    let rms = direct.summary.uavs[1]
+        .metrics
+        .standoff_rms_m
+        .unwrap()
+        .to_string();
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
-    let col = header.iter().position(|h| *h == "b.standoff_rms_m").unwrap();
+    let col = header
+        .iter()
+        .position(|h| *h == "b.standoff_rms_m")
+        .unwrap();
     assert_eq!(rows[7][col], rms);
 }
 
@@ -143,7 +154,9 @@ fn merge_refuses_missing_duplicate_and_foreign_shards() {
         (r.manifest_json(), r.runs_csv())
     };
     let (s0, s1, s2) = (shard(0), shard(1), shard(2));
-    let missing = merge_shards(&[s0.clone(), s2.clone()]).unwrap_err().to_string();
+    let missing = merge_shards(&[s0.clone(), s2.clone()])
+        .unwrap_err()
+        .to_string();
     assert!(missing.contains("run 8 is missing"), "{missing}");
     let twice = merge_shards(&[s0.clone(), s1.clone(), s1.clone(), s2.clone()])
         .unwrap_err()
@@ -151,11 +164,17 @@ fn merge_refuses_missing_duplicate_and_foreign_shards() {
     assert!(twice.contains("run 8 is in two shards"), "{twice}");
     let other = plan(&SWEEP.replace("duration_s = 80.0", "duration_s = 81.0")).unwrap();
     let foreign = run_sweep(&other, Shard::new(1, 3).unwrap(), &|| {});
-    let e = merge_shards(&[s0.clone(), (foreign.manifest_json(), foreign.runs_csv()), s2])
+    let e = merge_shards(&[
+        s0.clone(),
+        (foreign.manifest_json(), foreign.runs_csv()),
+        s2,
+    ])
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("shard 2: fingerprint"), "{e}");
+    let e = merge_shards(&[(s0.0.clone(), "garbage\n".into())])
         .unwrap_err()
         .to_string();
-    assert!(e.contains("shard 2: fingerprint"), "{e}");
-    let e = merge_shards(&[(s0.0.clone(), "garbage\n".into())]).unwrap_err().to_string();
     assert!(e.contains("shard 1: runs.csv header differs"), "{e}");
     assert!(merge_shards(&[]).is_err());
 }
@@ -202,7 +221,10 @@ fn stats_are_the_mean_std_and_interval_of_the_runs() {
 fn every_key_is_validated_at_every_point() {
     let bad_value = SWEEP.replace("[12.0, 14.0]", "[12.0, -3.0]");
     let e = error_text(&bad_value);
-    assert!(e.starts_with("sweep point 3 (uavs[0].speed_m_s = -3.0, wind.speed_m_s = 0.0):"), "{e}");
+    assert!(
+        e.starts_with("sweep point 3 (uavs[0].speed_m_s = -3.0, wind.speed_m_s = 0.0):"),
+        "{e}"
+    );
     assert!(e.contains("uavs[0].speed_m_s: must be > 0, got -3"), "{e}");
     assert!(!e.contains("(line"), "{e}");
     let typo = SWEEP.replace("\"wind.speed_m_s\"", "\"wind.sped_m_s\"");
@@ -222,9 +244,15 @@ fn malformed_sweep_tables_name_the_key() {
     let e = error_text(&SWEEP.replace("[0.0, 2.0, 5.0]", "[]"));
     assert!(e.contains("must be a non-empty array"), "{e}");
     let e = error_text(&SWEEP.replace("seeds = 4", "seeds = 0"));
-    assert!(e.starts_with("scenarios/campaign.toml: sweep.seeds: must be a number of seeds"), "{e}");
+    assert!(
+        e.starts_with("scenarios/campaign.toml: sweep.seeds: must be a number of seeds"),
+        "{e}"
+    );
     let e = error_text(&SWEEP.replace("seeds = 4", "seeds = [1, -2]"));
-    assert!(e.contains("every listed seed must be an integer >= 0, got -2"), "{e}");
+    assert!(
+        e.contains("every listed seed must be an integer >= 0, got -2"),
+        "{e}"
+    );
     let e = error_text(&SWEEP.replace("\"uavs[0].speed_m_s\"", "\"uavs[5].speed_m_s\""));
     assert!(e.contains("index 5 is past the 2 entries of uavs"), "{e}");
     let e = error_text(&SWEEP.replace("\"uavs[0].speed_m_s\"", "\"uavs[x].speed_m_s\""));
@@ -233,7 +261,10 @@ fn malformed_sweep_tables_name_the_key() {
     assert!(error_text(no_table).contains("the scenario has no [sweep] table"));
     // The base scenario's own problems come first, with their lines.
     let e = error_text(&SWEEP.replace("duration_s = 80.0", "duration_s = -1.0"));
-    assert!(e.contains("sim.duration_s") && e.contains("(line 4)"), "{e}");
+    assert!(
+        e.contains("sim.duration_s") && e.contains("(line 4)"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -244,7 +275,10 @@ fn absurd_grids_are_refused_before_running() {
         .replace("[12.0, 14.0]", &list)
         .replace("[0.0, 2.0, 5.0]", &list);
     let e = error_text(&big);
-    assert!(e.contains("more than the limit of 100000 grid points"), "{e}");
+    assert!(
+        e.contains("more than the limit of 100000 grid points"),
+        "{e}"
+    );
     let e = error_text(&SWEEP.replace("seeds = 4", "seeds = 1000000000000"));
     assert!(e.contains("sweep.seeds"), "{e}");
 }
@@ -260,7 +294,13 @@ fn more_shards_than_runs_leave_empty_shards_that_still_merge() {
         .map(|k| run_sweep(&p, Shard::new(k, 5).unwrap(), &|| {}))
         .collect();
     assert!(parts.iter().filter(|r| r.is_empty()).count() == 3);
-    let texts: Vec<_> = parts.iter().map(|r| (r.manifest_json(), r.runs_csv())).collect();
+    let texts: Vec<_> = parts
+        .iter()
+        .map(|r| (r.manifest_json(), r.runs_csv()))
+        .collect();
     let merged = merge_shards(&texts).unwrap();
-    assert_eq!(merged.runs_csv(), run_sweep(&p, Shard::WHOLE, &|| {}).runs_csv());
+    assert_eq!(
+        merged.runs_csv(),
+        run_sweep(&p, Shard::WHOLE, &|| {}).runs_csv()
+    );
 }
