@@ -95,10 +95,10 @@ pub struct CoverageIndex {
     margin_m: f64,
     /// Offset of each cell's first particle in the sorted arrays; `nx * ny + 1` entries.
     cell_start: Vec<u32>,
-    xs: Vec<f64>,
-    ys: Vec<f64>,
-    ws: Vec<f64>,
-    /// Prefix sums of `ws`; `len + 1` entries.
+    /// Particles sorted by cell: `[x, y, weight]` packed, so the scatter of the counting
+    /// sort touches one cache line per particle.
+    sorted: Vec<[f64; 3]>,
+    /// Prefix sums of the sorted weights; `len + 1` entries.
     cum: Vec<f64>,
     /// Scratch: cell of each accepted particle, in input order.
     cell_of: Vec<u32>,
@@ -271,9 +271,7 @@ impl CoverageIndex {
             }
         }
         let n = self.accepted.len();
-        self.xs.clear();
-        self.ys.clear();
-        self.ws.clear();
+        self.sorted.clear();
         self.cum.clear();
         self.cell_start.clear();
         self.total_weight = 0.0;
@@ -338,23 +336,19 @@ impl CoverageIndex {
         }
         self.cursor.clear();
         self.cursor.extend_from_slice(&self.cell_start[..cells]);
-        self.xs.resize(n, 0.0);
-        self.ys.resize(n, 0.0);
-        self.ws.resize(n, 0.0);
-        let (xs, ys, ws) = (&mut self.xs[..], &mut self.ys[..], &mut self.ws[..]);
+        self.sorted.resize(n, [0.0; 3]);
+        let sorted = &mut self.sorted[..];
         let cursor = &mut self.cursor[..];
         for (&i, &c) in self.accepted.iter().zip(&self.cell_of) {
             let slot = cursor[c as usize] as usize;
             cursor[c as usize] += 1;
             let p = positions[i as usize];
-            xs[slot] = p.x;
-            ys[slot] = p.y;
-            ws[slot] = weights[i as usize];
+            sorted[slot] = [p.x, p.y, weights[i as usize]];
         }
         self.cum.reserve(n + 1);
         let mut acc = 0.0;
         self.cum.push(0.0);
-        for &w in &self.ws {
+        for &[_, _, w] in &self.sorted {
             acc += w;
             self.cum.push(acc);
         }
@@ -369,12 +363,12 @@ impl CoverageIndex {
 
     /// Number of particles held (those with finite position and positive weight).
     pub fn len(&self) -> usize {
-        self.ws.len()
+        self.sorted.len()
     }
 
     /// Whether the index holds no particle.
     pub fn is_empty(&self) -> bool {
-        self.ws.is_empty()
+        self.sorted.is_empty()
     }
 
     /// Total weight of the particles held.
@@ -481,11 +475,9 @@ impl CoverageIndex {
     /// Exact test of the sorted particles `from..to`.
     #[inline]
     fn exact(&self, from: usize, to: usize, cx: f64, cy: f64, r2: f64) -> f64 {
-        let xs = &self.xs[from..to];
-        let ys = &self.ys[from..to];
-        let ws = &self.ws[from..to];
+        let particles = &self.sorted[from..to];
         let mut s = 0.0;
-        for ((&x, &y), &w) in xs.iter().zip(ys).zip(ws) {
+        for &[x, y, w] in particles {
             let dx = x - cx;
             let dy = y - cy;
             if dx * dx + dy * dy <= r2 {
