@@ -3,11 +3,12 @@
 use crate::error::PlanError;
 use crate::path::PathPiece;
 use crate::plan::{Plan, Problem};
-use crate::tangents::{arc_angle, directed_tangent};
+use crate::tangents::{directed_tangent, fast_arc_angle};
 use glam::DVec2;
 use standoff_geometry::Circle;
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap};
+use std::hash::{BuildHasherDefault, Hasher};
 
 /// Per-tangent-point bookkeeping: best cost queued, settled, segment check cache.
 #[derive(Clone, Copy)]
@@ -24,32 +25,40 @@ const FRESH: Entry = Entry {
     segment: 0,
 };
 
-/// Tangent-point table: a flat array for up to about 500 circles, a hash map beyond.
-enum Table {
-    Flat(Vec<Entry>),
-    Map(HashMap<u64, Entry>),
+/// Multiplicative hasher for the packed `u64` keys (the default SipHash is needlessly slow
+/// here, and a flat table of all `4 (n + 2)^2` keys costs more to clear than to search).
+#[derive(Default)]
+struct KeyHasher(u64);
+
+impl Hasher for KeyHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0.rotate_left(8) ^ u64::from(b)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        }
+    }
+    fn write_u64(&mut self, k: u64) {
+        self.0 = (k ^ (k >> 29)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
 }
 
+/// Tangent-point table, keyed by [`key`].
+struct Table(HashMap<u64, Entry, BuildHasherDefault<KeyHasher>>);
+
 impl Table {
-    fn new(m: usize) -> Self {
-        let size = 4 * m * m;
-        if size <= 1 << 20 {
-            Table::Flat(vec![FRESH; size])
-        } else {
-            Table::Map(HashMap::new())
-        }
+    fn new() -> Self {
+        Table(HashMap::with_capacity_and_hasher(
+            1024,
+            BuildHasherDefault::default(),
+        ))
     }
     fn get(&self, k: u64) -> Entry {
-        match self {
-            Table::Flat(v) => v[k as usize],
-            Table::Map(m) => m.get(&k).copied().unwrap_or(FRESH),
-        }
+        self.0.get(&k).copied().unwrap_or(FRESH)
     }
     fn get_mut(&mut self, k: u64) -> &mut Entry {
-        match self {
-            Table::Flat(v) => &mut v[k as usize],
-            Table::Map(m) => m.entry(k).or_insert(FRESH),
-        }
+        self.0.entry(k).or_insert(FRESH)
     }
 }
 
@@ -112,6 +121,8 @@ struct Node {
 /// A candidate edge waiting in the queue.
 struct Cand {
     f: f64,
+    /// Whether `g` includes the exact arc (else the chord, a lower bound).
+    refined: bool,
     g: f64,
     parent: usize,
     to: usize,
@@ -165,13 +176,33 @@ fn search(p: &Problem) -> Option<Vec<PathPiece>> {
         parent: usize::MAX,
         depart: p.start(),
     }];
-    let mut table = Table::new(m);
+    let mut table = Table::new();
     let mut heap = BinaryHeap::new();
     expand(p, &nodes, 0, m, goal, &mut table, &mut heap);
-    while let Some(c) = heap.pop() {
+    while let Some(mut c) = heap.pop() {
         let entry = table.get_mut(c.key);
         if entry.settled {
             continue;
+        }
+        if !c.refined {
+            // Queued with the chord as a lower bound of the arc: now price the arc exactly
+            // and check it, and queue the candidate again at its true cost.
+            let parent = &nodes[c.parent];
+            let from = &p.all[parent.circle];
+            let angle = fast_arc_angle(from.center, parent.point, c.depart, parent.dir);
+            let g = parent.g + from.radius * angle + c.depart.distance(c.arrive);
+            if entry.best <= g || !p.arc_clear(parent.circle, parent.point, angle, parent.dir) {
+                continue;
+            }
+            entry.best = g;
+            c.f += g - c.g;
+            c.g = g;
+            c.refined = true;
+            heap.push(c);
+            continue;
+        }
+        if c.g > entry.best {
+            continue; // a cheaper copy of this candidate was queued since
         }
         if entry.segment == 0 {
             let parent_circle = nodes[c.parent].circle;
@@ -214,23 +245,22 @@ fn expand(
         let Some((q, t)) = directed_tangent(from, node.dir, &p.all[to], to_dir) else {
             return;
         };
-        let angle = if from.radius > 0.0 {
-            arc_angle(from.center, node.point, q, node.dir)
-        } else {
-            0.0
-        };
-        let g = node.g + from.radius * angle + q.distance(t);
+        // Without an arc (leaving a point, or a zero turn) the cost is exact at once;
+        // otherwise the chord is a lower bound, refined when the candidate is popped.
+        let chord = node.point.distance(q);
+        let refined = from.radius <= 0.0 || chord == 0.0;
+        let g = node.g + chord + q.distance(t);
         let k = key(m, node.circle, node.dir, to, to_dir);
         let entry = table.get(k);
         if entry.settled || entry.best <= g || entry.segment == 2 {
             return;
         }
-        if !p.arc_clear(node.circle, node.point, angle, node.dir) {
-            return;
+        if refined {
+            table.get_mut(k).best = g;
         }
-        table.get_mut(k).best = g;
         heap.push(Cand {
             f: g + t.distance(goal),
+            refined,
             g,
             parent: idx,
             to,

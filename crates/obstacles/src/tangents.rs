@@ -43,6 +43,21 @@ pub(crate) fn arc_angle(center: DVec2, from: DVec2, to: DVec2, dir: f64) -> f64 
     if a > TAU - 1e-12 { 0.0 } else { a }
 }
 
+/// [`arc_angle`] without normalising the radii first (`atan2` of the cross and dot products is
+/// scale-free): the same result for points on the circle, for the planner's inner loop.
+pub(crate) fn fast_arc_angle(center: DVec2, from: DVec2, to: DVec2, dir: f64) -> f64 {
+    let (u, v) = (from - center, to - center);
+    let mut a = (dir * u.perp_dot(v)).atan2(u.dot(v));
+    if a < 0.0 {
+        a += TAU;
+    }
+    if a > TAU - 1e-12 || !a.is_finite() {
+        0.0
+    } else {
+        a
+    }
+}
+
 /// Whether the segment `a -> b` passes through the interior of `c` by more than [`TOL_M`];
 /// returns the parameter in `[0, 1]` of the point of the segment closest to the centre.
 ///
@@ -169,6 +184,25 @@ mod tests {
         assert!(directed_tangent(&a, 1.0, &b, -1.0).is_none());
         assert!(directed_tangent(&a, 1.0, &b, 1.0).is_some());
         assert!(directed_tangent(&a, 1.0, &a, 1.0).is_none());
+    }
+
+    #[test]
+    fn fast_arc_angle_agrees_with_geometry() {
+        let c = DVec2::new(3.0, -2.0);
+        for k in 0..64 {
+            let (a, b) = (0.1 * k as f64, 2.9 * k as f64);
+            let (p, q) = (
+                c + DVec2::from_angle(a) * 7.0,
+                c + DVec2::from_angle(b) * 7.0,
+            );
+            for dir in [1.0, -1.0] {
+                assert_abs_diff_eq!(
+                    fast_arc_angle(c, p, q, dir),
+                    arc_angle(c, p, q, dir),
+                    epsilon = 1e-9
+                );
+            }
+        }
     }
 
     #[test]
