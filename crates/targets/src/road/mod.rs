@@ -4,6 +4,8 @@
 //! or from GeoJSON with [`LocalProjection`]); [`RoadPosition`] a place and direction on it;
 //! [`RoadWalker`] the random target; [`RoadMotion`] its speed and U-turn parameters.
 
+mod closest;
+mod drive;
 mod geojson;
 mod network;
 mod projection;
@@ -11,6 +13,7 @@ mod strong;
 mod toml_map;
 mod walker;
 
-pub use network::{MAX_LANE_CHANGES_PER_ADVANCE, RoadEdge, RoadNetwork, RoadPosition};
+pub use drive::MAX_LANE_CHANGES_PER_ADVANCE;
+pub use network::{RoadEdge, RoadNetwork, RoadPosition};
 pub use projection::LocalProjection;
 pub use walker::{RoadMotion, RoadWalker};

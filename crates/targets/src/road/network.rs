@@ -4,17 +4,11 @@ use std::collections::HashSet;
 
 use glam::DVec2;
 use petgraph::unionfind::UnionFind;
-use rand::Rng;
-use rand_pcg::Pcg64;
-use standoff_geometry::{segment_closest_param, segment_point_distance};
 
 use crate::{TargetError, validate};
 
 /// Road segments must be longer than this, m.
 pub(crate) const MIN_EDGE_LENGTH_M: f64 = 1e-6;
-
-/// At most this many lane changes happen in one [`RoadNetwork::advance`] call.
-pub const MAX_LANE_CHANGES_PER_ADVANCE: usize = 1_000_000;
 
 /// One straight road segment between two nodes, as given to [`RoadNetwork::new`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -34,8 +28,8 @@ pub struct RoadEdge {
 /// network that made them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RoadPosition {
-    lane: usize,
-    offset_m: f64,
+    pub(super) lane: usize,
+    pub(super) offset_m: f64,
 }
 
 impl RoadPosition {
@@ -377,12 +371,12 @@ impl RoadNetwork {
     }
 
     /// The lane a position is on, falling back to lane 0 for a foreign position.
-    fn lane_of(&self, pos: &RoadPosition) -> &Lane {
+    pub(super) fn lane_of(&self, pos: &RoadPosition) -> &Lane {
         self.lanes.get(pos.lane).unwrap_or(&self.lanes[0])
     }
 
     /// Offset clamped onto the lane (NaN becomes 0).
-    fn clamped_offset(lane: &Lane, offset_m: f64) -> f64 {
+    pub(super) fn clamped_offset(lane: &Lane, offset_m: f64) -> f64 {
         if offset_m.is_nan() {
             0.0
         } else {
@@ -429,200 +423,6 @@ impl RoadNetwork {
             offset_m: lane.length_m - Self::clamped_offset(lane, pos.offset_m),
         })
     }
-
-    /// Whether the target at `pos` is stuck: at the end of a one-way lane whose end node has
-    /// no other lane out (a one-way dead end, e.g. a one-way street cut by the map border).
-    pub fn is_stuck(&self, pos: &RoadPosition) -> bool {
-        let lane = self.lane_of(pos);
-        pos.offset_m >= lane.length_m
-            && lane.reverse.is_none()
-            && self.out_lanes[lane.to].is_empty()
-    }
-
-    /// The position on the network closest to `p`. On a two-way edge the lane is the one
-    /// from the edge's first node to its second (see [`RoadNetwork::reverse`] for the other,
-    /// or [`RoadNetwork::closest_towards`]). Ties go to the lowest edge index; a non-finite
-    /// `p` gives the start of lane 0.
-    ///
-    /// ```
-    /// use glam::DVec2;
-    /// use standoff_targets::{RoadEdge, RoadNetwork};
-    ///
-    /// let net = RoadNetwork::new(
-    ///     vec![DVec2::ZERO, DVec2::new(100.0, 0.0)],
-    ///     &[RoadEdge { from: 0, to: 1, oneway: false }],
-    /// )?;
-    /// let pos = net.closest(DVec2::new(30.0, 8.0));
-    /// assert_eq!(net.point(&pos), DVec2::new(30.0, 0.0));
-    /// assert_eq!(net.direction(&pos), DVec2::X);
-    /// # Ok::<(), standoff_targets::TargetError>(())
-    /// ```
-    pub fn closest(&self, p: DVec2) -> RoadPosition {
-        self.closest_towards(p, DVec2::ZERO)
-    }
-
-    /// Like [`RoadNetwork::closest`], but on a two-way edge takes the lane whose direction
-    /// is closer to `dir` (a zero or non-finite `dir` keeps the default lane).
-    pub fn closest_towards(&self, p: DVec2, dir: DVec2) -> RoadPosition {
-        if !p.is_finite() {
-            return RoadPosition {
-                lane: 0,
-                offset_m: 0.0,
-            };
-        }
-        let mut best = (f64::INFINITY, 0);
-        for (k, e) in self.edges.iter().enumerate() {
-            // The distance to the bounding box bounds the distance to the segment below.
-            let outside = (e.bbox.0 - p).max(p - e.bbox.1).max(DVec2::ZERO);
-            if outside.length_squared() >= best.0 * best.0 {
-                continue;
-            }
-            let d = segment_point_distance(self.nodes[e.a], self.nodes[e.b], p);
-            if d < best.0 {
-                best = (d, k);
-            }
-        }
-        let k = best.1;
-        let e = &self.edges[k];
-        let s = segment_closest_param(self.nodes[e.a], self.nodes[e.b], p);
-        let along_a_to_b = s * e.length_m;
-        let forward = e.forward.map(|l| RoadPosition {
-            lane: l,
-            offset_m: along_a_to_b,
-        });
-        let backward = e.backward.map(|l| RoadPosition {
-            lane: l,
-            offset_m: e.length_m - along_a_to_b,
-        });
-        match (forward, backward) {
-            (Some(f), Some(b)) => {
-                if dir.is_finite()
-                    && self.lanes[b.lane].dir.dot(dir) > self.lanes[f.lane].dir.dot(dir)
-                {
-                    b
-                } else {
-                    f
-                }
-            }
-            (Some(f), None) => f,
-            (None, Some(b)) => b,
-            // Every edge has at least one lane by construction.
-            (None, None) => RoadPosition {
-                lane: 0,
-                offset_m: 0.0,
-            },
-        }
-    }
-
-    /// Drives `pos` forward by `distance_m` along the lanes and returns the distance actually
-    /// driven (less than asked only when the target gets stuck, see
-    /// [`RoadNetwork::is_stuck`]). Road motion of the paper's section 3.3.1:
-    ///
-    /// - Arriving at an *intersection* (a node with three or more edges), the target makes
-    ///   a U-turn with probability `u_turn_probability` if its edge is two-way; otherwise
-    ///   it takes one of the *forward* lanes out of the node (all lanes leaving the node
-    ///   except the reverse of the arriving one), each with equal probability.
-    ///   One-way lanes into the node are never taken against their direction, and a U-turn
-    ///   is never made on a one-way edge (there the draw is skipped, not redrawn).
-    /// - At other nodes the target takes the single forward lane if there is one.
-    /// - Where no forward lane exists (a dead end, or only one-way streets leading in), the
-    ///   target turns around onto the reverse lane; if its own edge is one-way too, it
-    ///   cannot leave lawfully and stops at the node for good (it stays stuck there; use
-    ///   [`RoadNetwork::largest_strong_component`] for a map without such traps).
-    ///
-    /// The loop continues until the whole distance is consumed, however many short edges
-    /// that crosses (at most [`MAX_LANE_CHANGES_PER_ADVANCE`] lane changes per call, after
-    /// which it stops where it is). A distance that is not finite and positive drives
-    /// nothing. `u_turn_probability` is clamped to `[0, 1]` (NaN counts as 0).
-    ///
-    /// ```
-    /// use glam::DVec2;
-    /// use rand::SeedableRng;
-    /// use standoff_targets::{RoadEdge, RoadNetwork};
-    ///
-    /// // A 100 m two-way road: a dead end at each end.
-    /// let net = RoadNetwork::new(
-    ///     vec![DVec2::ZERO, DVec2::new(100.0, 0.0)],
-    ///     &[RoadEdge { from: 0, to: 1, oneway: false }],
-    /// )?;
-    /// let mut rng = rand_pcg::Pcg64::seed_from_u64(1);
-    /// let mut pos = net.closest(DVec2::new(90.0, 0.0)); // heading east
-    /// let driven = net.advance(&mut pos, 30.0, 0.0, &mut rng);
-    /// assert_eq!(driven, 30.0);
-    /// // 10 m to the dead end, turn around, 20 m back west.
-    /// assert!((net.point(&pos) - DVec2::new(80.0, 0.0)).length() < 1e-9);
-    /// assert_eq!(net.direction(&pos), -DVec2::X);
-    /// # Ok::<(), standoff_targets::TargetError>(())
-    /// ```
-    pub fn advance(
-        &self,
-        pos: &mut RoadPosition,
-        distance_m: f64,
-        u_turn_probability: f64,
-        rng: &mut Pcg64,
-    ) -> f64 {
-        if pos.lane >= self.lanes.len() {
-            *pos = RoadPosition {
-                lane: 0,
-                offset_m: 0.0,
-            };
-        }
-        pos.offset_m = Self::clamped_offset(&self.lanes[pos.lane], pos.offset_m);
-        if !(distance_m.is_finite() && distance_m > 0.0) {
-            return 0.0;
-        }
-        let p_u = if u_turn_probability.is_nan() {
-            0.0
-        } else {
-            u_turn_probability.clamp(0.0, 1.0)
-        };
-        let mut remaining = distance_m;
-        for _ in 0..=MAX_LANE_CHANGES_PER_ADVANCE {
-            let lane = &self.lanes[pos.lane];
-            let left = lane.length_m - pos.offset_m;
-            if remaining < left {
-                pos.offset_m += remaining;
-                return distance_m;
-            }
-            remaining -= left;
-            pos.offset_m = lane.length_m;
-            match self.next_lane(pos.lane, p_u, rng) {
-                Some(next) => {
-                    pos.lane = next;
-                    pos.offset_m = 0.0;
-                }
-                None => break,
-            }
-        }
-        distance_m - remaining
-    }
-
-    /// The lane taken on arriving at the end of `lane`, `None` if stuck.
-    fn next_lane(&self, lane: usize, u_turn_probability: f64, rng: &mut Pcg64) -> Option<usize> {
-        let l = &self.lanes[lane];
-        let node = l.to;
-        if self.degree[node] >= 3
-            && l.reverse.is_some()
-            && u_turn_probability > 0.0
-            && rng.random::<f64>() < u_turn_probability
-        {
-            return l.reverse;
-        }
-        let outs = &self.out_lanes[node];
-        let forward_count = outs.len() - usize::from(l.reverse.is_some());
-        if forward_count == 0 {
-            return l.reverse;
-        }
-        let pick = if forward_count == 1 {
-            0
-        } else {
-            rng.random_range(0..forward_count)
-        };
-        outs.iter()
-            .copied()
-            .filter(|&o| Some(o) != l.reverse)
-            .nth(pick)
-    }
 }
 
 #[cfg(test)]
@@ -630,6 +430,7 @@ mod tests {
     use super::*;
     use approx::assert_abs_diff_eq;
     use rand::SeedableRng;
+    use rand_pcg::Pcg64;
 
     fn line(oneway: bool) -> RoadNetwork {
         RoadNetwork::new(
@@ -660,19 +461,6 @@ mod tests {
         assert_eq!(net.dead_end_count(), 2);
         assert_eq!(net.component_count(), 1);
         assert_abs_diff_eq!(net.total_length_m(), 20.0, epsilon = 1e-12);
-    }
-
-    #[test]
-    fn one_way_dead_end_gets_stuck() {
-        let net = line(true);
-        let mut rng = Pcg64::seed_from_u64(0);
-        let mut pos = net.closest(DVec2::new(5.0, 1.0));
-        let driven = net.advance(&mut pos, 100.0, 0.5, &mut rng);
-        assert_abs_diff_eq!(driven, 15.0, epsilon = 1e-12);
-        assert!(net.is_stuck(&pos));
-        assert_abs_diff_eq!(net.point(&pos).x, 20.0, epsilon = 1e-12);
-        assert_eq!(net.advance(&mut pos, 1.0, 0.5, &mut rng), 0.0);
-        assert!(net.reverse(&pos).is_none());
     }
 
     #[test]
