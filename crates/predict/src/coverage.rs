@@ -117,9 +117,20 @@ pub fn coverage_probability(fov_radius_m: f64, uncertainty_radius_m: f64, distan
     if r_t.is_infinite() || d.is_infinite() || r_c == 0.0 {
         return 0.0;
     }
+    if d + r_t <= r_c {
+        return 1.0;
+    }
+    if d >= r_c + r_t {
+        return 0.0;
+    }
     // Scale to the uncertainty radius so the lens area is computed on O(1) numbers.
-    let area = lens_area(r_c / r_t, 1.0, d / r_t);
-    (area / PI).clamp(0.0, 1.0)
+    let (ratio, d_scaled) = (r_c / r_t, d / r_t);
+    if !(ratio.is_finite() && d_scaled.is_finite()) {
+        // The disc is negligible against the field of view (ratio beyond f64): a point.
+        return if d <= r_c { 1.0 } else { 0.0 };
+    }
+    let p = lens_area(ratio, 1.0, d_scaled) / PI;
+    if p.is_nan() { 0.0 } else { p.clamp(0.0, 1.0) }
 }
 
 /// Prop. 4 exactly as printed in the paper (eq. 15-16 with the printed `theta_1`, `theta_2`,
@@ -231,6 +242,14 @@ mod tests {
         assert_eq!(coverage_probability(1.0, f64::INFINITY, 0.0), 0.0);
         assert_eq!(coverage_probability(1.0, 1.0, f64::INFINITY), 0.0);
         assert_eq!(coverage_probability(0.0, 0.0, 0.0), 1.0);
+        // Ratios beyond f64.
+        assert_eq!(coverage_probability(1e300, 1e-300, 1e299), 1.0);
+        assert_eq!(coverage_probability(1e300, 1e-300, 2e300), 0.0);
+        assert_eq!(coverage_probability(1e-300, 1e300, 0.0), 0.0);
+        assert_eq!(
+            coverage_probability(f64::MAX, f64::MAX, f64::MAX),
+            coverage_probability(1.0, 1.0, 1.0)
+        );
     }
 
     #[test]

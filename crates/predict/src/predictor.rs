@@ -448,7 +448,8 @@ impl ParticlePredictor {
         }
         let inv_two_var = 0.5 / (sigma * sigma);
         for (p, w) in self.pos.iter().zip(self.weights.iter_mut()) {
-            if (*p - uav_pos).length_squared() <= r2 {
+            if *w > 0.0 && (*p - uav_pos).length_squared() <= r2 {
+                // d2 >= best here, so the factor is in (0, 1]: no overflow.
                 let d2 = (z - *p).length_squared();
                 *w *= (-(d2 - best) * inv_two_var).exp();
             } else {
@@ -732,6 +733,37 @@ mod tests {
         assert_abs_diff_eq!(after.mean.y, before.mean.y, epsilon = 0.2);
         assert_abs_diff_eq!(after.spread_m, before.spread_m, epsilon = 0.2);
         assert!(!pf.resample_if_needed(&mut rng));
+    }
+
+    #[test]
+    fn detection_next_to_zero_weight_particles_stays_finite() {
+        // A certain miss zeroes the particles within 20 m of the origin; a detection there,
+        // closest to those zero-weight particles, must leave finite weights: their
+        // likelihood ratio to the best surviving particle, exp(400 / 0.5), overflows.
+        let mut rng = Pcg64::seed_from_u64(8);
+        let config = PredictorConfig {
+            particle_count: 5000,
+            gate_sigmas: 100.0,
+            ..PredictorConfig::default()
+        };
+        let motion = FreeSpaceMotion::new(0.1, 12.0).unwrap();
+        let mut pf = ParticlePredictor::free_space(motion, &prior(), &config, &mut rng).unwrap();
+        let blind = SensorModel::new(20.0, 1.0, 0.5).unwrap();
+        pf.update(&blind, DVec2::ZERO, &Observation::Miss, &mut rng);
+        let wide = SensorModel::new(200.0, 1.0, 0.5).unwrap();
+        let z = Observation::Detection(DVec2::ZERO);
+        let report = pf.update(&wide, DVec2::ZERO, &z, &mut rng);
+        assert_eq!(report.reinitialised, None);
+        assert!(pf.weights().iter().all(|w| w.is_finite() && *w >= 0.0));
+        assert_abs_diff_eq!(pf.weights().iter().sum::<f64>(), 1.0, epsilon = 1e-9);
+        // The particles ruled out by the miss stay ruled out, and the posterior sits on
+        // the nearest survivors (not reset to equal weights).
+        for (p, &w) in pf.positions().iter().zip(pf.weights()) {
+            if p.length() <= 20.0 {
+                assert_eq!(w, 0.0);
+            }
+        }
+        assert!(pf.effective_sample_size() < 10.0);
     }
 
     #[test]
