@@ -55,10 +55,10 @@ pub fn trajectory_plot_titled(result: &RunResult, title: &str) -> TrajectoryPlot
                 label: format!("{} ({})", u.name, law_key_label(&u.law)),
                 path_m: u.points.clone(),
                 standoff_radius_m: u.standoff_circle.radius,
+                estimate_m: u.estimate_points.clone(),
             })
             .collect(),
         target_m: plot.target_path.clone(),
-        estimate_m: Vec::new(),
         roads_m: plot.roads.clone(),
         obstacles_m: Vec::new(),
     }

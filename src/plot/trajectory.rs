@@ -16,6 +16,9 @@ pub struct UavTrack {
     pub path_m: Vec<DVec2>,
     /// Standoff radius in metres, drawn about the target's final position.
     pub standoff_radius_m: f64,
+    /// This UAV's estimate of the target position (e.g. its particle mean), one per
+    /// sample; empty when it uses the true position.
+    pub estimate_m: Vec<DVec2>,
 }
 
 /// Everything one trajectory panel shows.
@@ -27,8 +30,6 @@ pub struct TrajectoryPlot {
     pub uavs: Vec<UavTrack>,
     /// True target positions in metres, one per sample.
     pub target_m: Vec<DVec2>,
-    /// Estimated target positions (e.g. particle mean), if any.
-    pub estimate_m: Vec<DVec2>,
     /// Road segments for the background.
     pub roads_m: Vec<(DVec2, DVec2)>,
     /// Obstacle bounding circles (centre, radius in m).
@@ -42,12 +43,12 @@ impl TrajectoryPlot {
         let mut b = Bounds::new();
         for u in &self.uavs {
             u.path_m.iter().for_each(|p| b.add(*p));
+            u.estimate_m.iter().for_each(|p| b.add(*p));
             if let Some(end) = self.target_m.last() {
                 b.add_disc(*end, u.standoff_radius_m);
             }
         }
         self.target_m.iter().for_each(|p| b.add(*p));
-        self.estimate_m.iter().for_each(|p| b.add(*p));
         for (c, r) in &self.obstacles_m {
             b.add_disc(*c, *r);
         }
@@ -154,19 +155,6 @@ pub fn draw_panel<DB: DrawingBackend>(
                 .map_err(plot_err)?;
         }
     }
-    if !plot.estimate_m.is_empty() {
-        let est = RGBColor(110, 110, 110);
-        chart
-            .draw_series(DashedLineSeries::new(
-                finite_xy(&plot.estimate_m),
-                4,
-                4,
-                est.stroke_width(1),
-            ))
-            .map_err(plot_err)?
-            .label("target estimate")
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], est.stroke_width(1)));
-    }
     for (i, u) in plot.uavs.iter().enumerate() {
         let c = color(i);
         chart
@@ -178,6 +166,23 @@ pub fn draw_panel<DB: DrawingBackend>(
             chart
                 .draw_series(std::iter::once(Circle::new((s.x, s.y), 5, c.filled())))
                 .map_err(plot_err)?;
+        }
+        if !u.estimate_m.is_empty() {
+            let est = c.mix(0.8);
+            chart
+                .draw_series(DashedLineSeries::new(
+                    finite_xy(&u.estimate_m),
+                    4,
+                    3,
+                    est.stroke_width(1),
+                ))
+                .map_err(plot_err)?
+                .label(format!("target estimate of {}", u.label))
+                .legend(move |(x, y)| {
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (5, 0)], est.stroke_width(1))
+                        + PathElement::new(vec![(9, 0), (14, 0)], est.stroke_width(1))
+                });
         }
     }
     // Standoff circles about the target's final position, one per distinct radius.
@@ -256,6 +261,7 @@ mod tests {
                 label: "UAV 1 (LVFG)".into(),
                 path_m: vec![DVec2::new(100.0, 100.0), DVec2::new(50.0, 60.0)],
                 standoff_radius_m: 30.0,
+                estimate_m: vec![DVec2::new(1.0, 1.0), DVec2::new(2.0, 0.0)],
             }],
             target_m: vec![DVec2::ZERO, DVec2::new(1.0, 0.0)],
             ..Default::default()
@@ -273,6 +279,7 @@ mod tests {
             "UAV 1 (LVFG)",
             "target",
             "standoff circle",
+            "target estimate of UAV 1 (LVFG)",
         ] {
             assert!(svg.contains(text), "missing {text}");
         }
