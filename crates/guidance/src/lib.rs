@@ -17,7 +17,8 @@
 //! | [`Tvfg`] | fly at the tangent point of the orbit direction; keeps heading inside | eq. 5-7, Prop. 1 |
 //! | [`TPlusLvfg`] | TVFG outside the circle, LVFG inside and on it | section 2.3 |
 //! | [`TangentAim`] | paper tangent aim, or the sample-aware chord-midpoint aim | Prop. 3(i) |
-//! | [`GuidanceLaw`] | the common trait: `field`, `command`, `radius_m` | |
+//! | [`GuidanceLaw`], [`GuidanceMode`] | the common trait: `field`, `command`, `radius_m`; the mode each command reports | |
+//! | [`TlvfgPlus`] ([`plus`]) | `tlvfg-plus`, not in the paper: speed schedule, orbit feasibility and radius adaptation, curvature feed-forward, station keeping, minimum drift | eq. P1-P13 |
 //! | [`wind::solve_heading`], [`wind::follow_course`], [`wind::relative_velocity`] | wind triangle in the target-relative frame, best effort when infeasible | eq. 9-10 |
 //! | [`asb_bound_tlvfg`], [`asb_lvfg`] | average steady-state bias in closed form | Prop. 3(i), (ii) |
 //! | [`orbit_feasible`], [`min_orbit_radius_m`] | can the turn limit hold the orbit at all? | eq. 2 |
@@ -77,6 +78,7 @@
 //! ```
 
 pub mod field;
+pub mod plus;
 pub mod prop3;
 pub mod uav;
 pub mod wind;
@@ -84,7 +86,8 @@ pub mod wind;
 pub use field::lvfg::Lvfg;
 pub use field::tplus::TPlusLvfg;
 pub use field::tvfg::{TangentAim, Tvfg};
-pub use field::{GuidanceCommand, GuidanceInput, GuidanceLaw, OrbitDirection};
+pub use field::{GuidanceCommand, GuidanceInput, GuidanceLaw, GuidanceMode, OrbitDirection};
+pub use plus::TlvfgPlus;
 pub use prop3::{asb_bound_tlvfg, asb_lvfg, min_orbit_radius_m, orbit_feasible};
 pub use uav::{UavLimits, UavState};
 

@@ -174,6 +174,7 @@ pub fn follow_course(course_dir: DVec2, input: &GuidanceInput) -> GuidanceComman
         heading_rad: sol.heading_rad,
         speed_m_s: speed,
         feasible: sol.feasible,
+        mode: Default::default(),
     }
 }
 

@@ -60,6 +60,46 @@ pub struct GuidanceCommand {
     /// field (wind plus target speed too strong, see [`crate::wind`]); the heading is
     /// then a best effort.
     pub feasible: bool,
+    /// What the law is doing: [`GuidanceMode::Nominal`] for the paper's three laws; the
+    /// regime of [`crate::TlvfgPlus`] otherwise.
+    pub mode: GuidanceMode,
+}
+
+/// What a guidance law is doing at one sample (reported in [`GuidanceCommand::mode`]).
+///
+/// The paper's laws always report [`GuidanceMode::Nominal`]; [`crate::TlvfgPlus`] reports
+/// how it handles a standoff orbit that cannot be flown (see [`crate::plus`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum GuidanceMode {
+    /// Flying the requested standoff orbit (or approaching it).
+    #[default]
+    Nominal,
+    /// The requested radius cannot be flown (heading rate of the relative orbit above the
+    /// turn limit); flying the smallest feasible orbit of radius `radius_m` instead.
+    RadiusAdapted {
+        /// Radius actually flown (m).
+        radius_m: f64,
+    },
+    /// No orbit of the requested radius can be flown and the drift is within the
+    /// airspeed band: holding station upwind of the target on the standoff circle,
+    /// airspeed matched to the drift.
+    StationKeeping,
+    /// Drift faster than the maximum airspeed (or no turn capability): heading into it
+    /// at full speed, the range growing at the physical minimum `|drift| - speed_max`.
+    MinimumDrift,
+}
+
+impl GuidanceMode {
+    /// Short key for outputs: `nominal`, `radius-adapted`, `station-keeping`,
+    /// `minimum-drift`.
+    pub fn key(&self) -> &'static str {
+        match self {
+            Self::Nominal => "nominal",
+            Self::RadiusAdapted { .. } => "radius-adapted",
+            Self::StationKeeping => "station-keeping",
+            Self::MinimumDrift => "minimum-drift",
+        }
+    }
 }
 
 /// A guidance law: a field of desired relative-velocity directions around the target

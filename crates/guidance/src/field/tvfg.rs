@@ -162,6 +162,7 @@ pub(crate) fn keep_heading(input: &GuidanceInput) -> GuidanceCommand {
         heading_rad: wrap_angle(input.uav.heading_rad),
         speed_m_s: speed,
         feasible: true,
+        mode: Default::default(),
     }
 }
 

@@ -6,4 +6,5 @@ mod flight;
 mod grid;
 mod infeasible;
 mod moving;
+mod plus;
 mod props;

@@ -1,0 +1,298 @@
+//! `tlvfg-plus` (issue 9, not in the paper): T+LVFG with bearing feasibility in the
+//! target frame, speed control, curvature feed-forward, radius adaptation and fallbacks.
+//!
+//! [`TlvfgPlus`] keeps the paper's T+LVFG geometry (tangent approach, LVFG inside) and
+//! adds what the paper's constant-speed law lacks once the target moves fast or the wind
+//! is strong. The equations are this crate's own, numbered (P1)...; `sigma = +1` for a
+//! counter-clockwise orbit, `-1` for clockwise; `x` is the 2-D cross product.
+//!
+//! # Equations
+//! **(P1) Target frame.** With `p` the UAV position minus the target's and
+//! `a = V (cos theta, sin theta)` the air velocity, `p_dot = a + d`, where
+//! `d = wind_vel - target_vel` is the *drift* (eq. 9-10).
+//!
+//! **(P2) Relative orbit.** `p = R e_r(phi)`, `p_dot = s t_hat` with `t_hat = sigma e_r^perp`,
+//! `phi_dot = sigma s / R` and `dt_hat/dt = -(s / R) e_r`, for a phase-varying relative
+//! speed `s(phi) > 0`.
+//!
+//! **(P3) Air velocity on the orbit.** `a = s t_hat - d`, so with `d_t = d . t_hat` and
+//! `d_n = d . e_r`: `|a|^2 = (s - d_t)^2 + d_n^2`.
+//!
+//! **(P4) Heading rate.** `theta_dot = (a x a_dot) / |a|^2` with
+//! `a_dot = s_dot t_hat - (s^2 / R) e_r` (constant drift).
+//!
+//! **(P5)** Working out the cross products (`t_hat x e_r = -sigma`, `d x t_hat = sigma d_n`):
+//! `theta_dot = sigma [ (s^2 / R) (s - d_t) - s_dot d_n ] / ((s - d_t)^2 + d_n^2)`.
+//!
+//! **(P6) Constant relative speed** (`s_dot = 0`, `s > |d| = D`): `theta_dot` is largest at
+//! the downwind point (`t_hat = d / D`, where `|a| = s - D` is smallest and `a` is along
+//! `t_hat`): `max |theta_dot| = s^2 / (R (s - D))`. For constant *airspeed* `V` (the
+//! paper's laws) it is `(V + D)^2 / (R V)`, e.g. 0.86 rad/s for a 5 m/s target at
+//! `V = 14`, `R = 30`: above the 0.52 rad/s (30 deg/s) limit.
+//!
+//! **(P7) Speed schedule.** The law flies the nominal relative speed `s0 = D + v_dw`, where
+//! `v_dw` is the airspeed at the downwind point, with airspeed
+//! `V(phi) = clamp(|s0 t_hat - d|, v_min, v_max)` and relative speed the forward root
+//! `s = d_t + sqrt(V^2 - d_n^2)`. While `|s0 t_hat - d|` stays in the band the relative
+//! speed is constant and the airspeed runs from `v_dw` downwind to `v_dw + 2 D` upwind:
+//! slow where the drift carries the UAV, fast against it, which is what keeps the
+//! downwind heading rate (P6) as low as the band allows. `v_dw` is the slowest airspeed
+//! (tried from `v_min` up) that makes the orbit feasible (P8): for a stationary target in
+//! calm air that is `v_min`, the paper's desired-state speed for a target slower than the
+//! UAV's minimum, and the smallest step length, hence the smallest sampled bias
+//! (Prop. 3(i) with `L = v_min dt`).
+//!
+//! **(P8) Feasibility.** The orbit can be flown iff
+//! `|theta_dot(phi)| <= w_lim(V(phi))` for all `phi` ([`crate::UavLimits::turn_rate_limit_rad_s`]).
+//! For a fixed schedule `theta_dot` scales as `1 / R`, so the ratio
+//! `q(R) = max_phi |theta_dot| / w_lim = q_1 / R` and the smallest feasible radius is
+//! `q_1` ([`orbit::orbit_turn_ratio`], evaluated numerically over 240 phases).
+//!
+//! **(P9) Lower bound.** At the downwind point `d_n = 0`, `a = (s - D) t_hat` and a forward
+//! orbit needs `s - D >= v_min`; the `s_dot` term vanishes there, so *no* schedule does
+//! better than `R >= (D + v_min)^2 / (v_min w_max)` (for `D <= v_min`;
+//! [`orbit::forward_orbit_radius_bound_m`]). A 5 m/s target with a 10-20 m/s, 30 deg/s
+//! UAV: 42.97 m. The requested 30 m orbit of issue 9's fig13 case cannot be flown.
+//!
+//! **(P10) Station keeping** ([`fallback::station_keeping`]): when no orbit of radius `R`
+//! is feasible but `v_min <= D <= v_max`, hold `p* = -R d / D` (upwind, on the circle)
+//! with desired relative velocity `(p* - p) / (2 dt)`; on station `a = -d`: heading
+//! into the drift at airspeed `D`. The range is `R` and the target stays in view.
+//!
+//! **(P11) Minimum drift** ([`fallback::minimum_drift`]): for `D > v_max` nothing holds
+//! the range; `a = -v_max (p + dt d) / |p + dt d|` minimises the next sample's range.
+//! Downwind this heads into the drift at `v_max`: range rate `D - v_max`, the minimum.
+//!
+//! **(P12) Air velocity for a relative velocity** ([`air::air_for_rel_vel`]): exact when
+//! `|v - d|` is in the band, else the course is kept at the nearest band edge (the
+//! root of `|s u - d| = V` nearest the wanted speed), else the closest reachable.
+//!
+//! **(P13) Curvature feed-forward and lead.** The sampled UAV turns at the sample and
+//! then flies straight for `dt` (eq. 2): the relative path is a polygon
+//! `p_{k+1} = p_k + dt (a_k + d)`, with the target's predicted motion over the cycle
+//! (constant velocity, the only one [`GuidanceInput`] carries) inside `d`. The heading
+//! to hold over `[t, t + dt]` is therefore the chord's, not the orbit tangent's at `t`:
+//! near the circle the law aims with [`TangentAim::ChordMidpoint`], whose next vertex
+//! lies on `sqrt(R^2 + L^2 / 4)` with each chord tangent to the circle at its midpoint.
+//! The chord leads the tangent at `p_k` by the half turn angle `asin(L / 2 rho)`:
+//! that is the feed-forward of the orbit's curvature over one step.
+//!
+//! # Modes
+//! Each command reports its [`GuidanceMode`]: `Nominal` (requested orbit),
+//! `RadiusAdapted { radius_m }` (P8: smallest feasible orbit), `StationKeeping` (P10),
+//! `MinimumDrift` (P11). The regime follows the drift continuously: the station is on the
+//! circle the orbit would fly, and at `D = v_max` station keeping and minimum drift
+//! coincide (`a = -d` at `v_max`).
+//!
+//! # Not done
+//! - A *crab orbit* exists where station keeping is used: for `v_min < D < v_max` the
+//!   circle can be flown heading into the drift with a small relative speed
+//!   `s <= min(D - v_min, v_max - D)` (airspeed `|s t_hat - d|` in the band, heading rate
+//!   about `s^2 / (R D)`). The law holds station instead (simpler, range exactly `R`).
+//! - The lead uses the target's velocity only: [`GuidanceInput`] carries no acceleration.
+
+pub mod air;
+pub mod fallback;
+pub mod orbit;
+
+use glam::DVec2;
+
+use crate::{
+    GuidanceCommand, GuidanceInput, GuidanceLaw, GuidanceMode, OrbitDirection, TPlusLvfg,
+    TangentAim, UavState,
+};
+
+pub use air::{AirSolution, air_for_rel_vel};
+pub use fallback::{minimum_drift, station_keeping};
+pub use orbit::{OrbitPlan, forward_orbit_radius_bound_m, orbit_turn_ratio, plan_orbit};
+
+/// `tlvfg-plus`: T+LVFG with speed schedule (P7), feasibility check and radius
+/// adaptation (P8), curvature feed-forward and lead (P13), station keeping (P10) and
+/// minimum drift (P11). See [`crate::plus`] for the equations.
+///
+/// ```
+/// use glam::DVec2;
+/// use standoff_guidance::*;
+/// let law = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+/// let limits = UavLimits { speed_min_m_s: 10.0, speed_max_m_s: 20.0,
+///     turn_rate_max_rad_s: 30f64.to_radians(), min_turn_radius_m: None };
+/// let mut uav = UavState::new(DVec2::new(200.0, 0.0), 0.0, 14.0);
+/// let wind = DVec2::new(13.0, 0.0); // stationary target at the origin
+/// let mut cmd = None;
+/// for _ in 0..200 {
+///     let input = GuidanceInput { rel_pos: uav.pos, target_vel: DVec2::ZERO,
+///         wind_vel: wind, uav, limits, dt_s: 1.0 };
+///     let c = law.command(&input);
+///     uav.step(&c, &limits, wind, 1.0);
+///     cmd = Some(c);
+/// }
+/// assert_eq!(cmd.unwrap().mode, GuidanceMode::StationKeeping);
+/// assert!((uav.pos - DVec2::new(-30.0, 0.0)).length() < 1.0); // upwind, on the circle
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TlvfgPlus {
+    radius_m: f64,
+    direction: OrbitDirection,
+}
+
+impl TlvfgPlus {
+    /// `tlvfg-plus` for standoff radius `radius_m` orbiting in `direction`. A NaN or
+    /// negative radius counts as 0.
+    pub fn new(radius_m: f64, direction: OrbitDirection) -> Self {
+        Self {
+            radius_m: if radius_m > 0.0 { radius_m } else { 0.0 },
+            direction,
+        }
+    }
+
+    /// Orbit direction.
+    pub fn direction(&self) -> OrbitDirection {
+        self.direction
+    }
+
+    /// The plan for this input's drift and limits ([`plan_orbit`]).
+    pub fn plan(&self, input: &GuidanceInput) -> OrbitPlan {
+        plan_orbit(
+            self.radius_m,
+            self.direction,
+            input.wind_vel - input.target_vel,
+            &input.limits,
+        )
+    }
+
+    /// Orbit (requested or adapted radius): T+LVFG with the chord-midpoint aim (P13) at
+    /// the airspeed of the schedule (P7) for the current course; far from the circle
+    /// (more than one radius outside it) the speed ramps up to `v_max` for the approach.
+    fn orbit_command(&self, input: &GuidanceInput, plan: &OrbitPlan) -> GuidanceCommand {
+        let r_fly = plan.radius_m;
+        let law = TPlusLvfg::new(r_fly, self.direction).with_aim(TangentAim::ChordMidpoint);
+        let d = input.wind_vel - input.target_vel;
+        let d = if d.is_finite() { d } else { DVec2::ZERO };
+        let (lo, hi) = orbit::speed_band(&input.limits);
+        let course = law.field(input.rel_pos);
+        let v_orbit = (plan.rel_speed_m_s * course - d).length().clamp(lo, hi);
+        let outside = input.rel_pos.length() - r_fly;
+        let ramp = if r_fly > 0.0 {
+            ((outside - r_fly) / r_fly).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let speed = v_orbit + ramp * (hi - v_orbit);
+        let scheduled = GuidanceInput {
+            uav: UavState {
+                speed_m_s: speed,
+                ..input.uav
+            },
+            ..*input
+        };
+        GuidanceCommand {
+            mode: plan.mode,
+            ..law.command(&scheduled)
+        }
+    }
+}
+
+impl GuidanceLaw for TlvfgPlus {
+    /// The T+LVFG field of the requested circle (chord-midpoint aim): the direction the
+    /// law follows in [`GuidanceMode::Nominal`]. It ignores drift, so it is not the
+    /// direction flown in the other modes.
+    fn field(&self, rel_pos: DVec2) -> DVec2 {
+        TPlusLvfg::new(self.radius_m, self.direction)
+            .with_aim(TangentAim::ChordMidpoint)
+            .field(rel_pos)
+    }
+
+    /// Plans ([`TlvfgPlus::plan`]) and flies the mode chosen. Always finite.
+    fn command(&self, input: &GuidanceInput) -> GuidanceCommand {
+        let plan = self.plan(input);
+        match plan.mode {
+            GuidanceMode::Nominal | GuidanceMode::RadiusAdapted { .. } => {
+                self.orbit_command(input, &plan)
+            }
+            GuidanceMode::StationKeeping => station_keeping(input, self.radius_m),
+            GuidanceMode::MinimumDrift => minimum_drift(input),
+        }
+    }
+
+    fn radius_m(&self) -> f64 {
+        self.radius_m
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::UavLimits;
+    use approx::assert_abs_diff_eq;
+
+    fn input(rel_pos: DVec2, target_vel: DVec2, wind_vel: DVec2) -> GuidanceInput {
+        GuidanceInput {
+            rel_pos,
+            target_vel,
+            wind_vel,
+            uav: UavState::new(rel_pos, 0.0, 14.0),
+            limits: UavLimits {
+                speed_min_m_s: 10.0,
+                speed_max_m_s: 20.0,
+                turn_rate_max_rad_s: 30f64.to_radians(),
+                min_turn_radius_m: None,
+            },
+            dt_s: 1.0,
+        }
+    }
+
+    #[test]
+    fn orbit_speed_follows_the_schedule() {
+        let law = TlvfgPlus::new(60.0, OrbitDirection::Ccw);
+        // Stationary target, calm: on the circle at the minimum speed.
+        let cmd = law.command(&input(DVec2::new(60.5, 0.0), DVec2::ZERO, DVec2::ZERO));
+        assert_eq!(cmd.mode, GuidanceMode::Nominal);
+        assert_abs_diff_eq!(cmd.speed_m_s, 10.0, epsilon = 1e-12);
+        // Far out: full speed for the approach.
+        let cmd = law.command(&input(DVec2::new(500.0, 0.0), DVec2::ZERO, DVec2::ZERO));
+        assert_abs_diff_eq!(cmd.speed_m_s, 20.0, epsilon = 1e-12);
+        // Target at 4 m/s east (drift west): on the circle north of the target the
+        // orbit runs west, downwind: airspeed v_dw; south, upwind: v_dw + 8.
+        let tv = DVec2::new(4.0, 0.0);
+        let north = law.command(&input(DVec2::new(0.0, 60.5), tv, DVec2::ZERO));
+        let south = law.command(&input(DVec2::new(0.0, -60.5), tv, DVec2::ZERO));
+        assert_eq!(north.mode, GuidanceMode::Nominal);
+        assert_abs_diff_eq!(south.speed_m_s - north.speed_m_s, 8.0, epsilon = 0.2);
+    }
+
+    #[test]
+    fn modes_follow_the_drift() {
+        let law = TlvfgPlus::new(30.0, OrbitDirection::Cw);
+        let p = DVec2::new(40.0, 10.0);
+        let mode = |tv: DVec2, w: DVec2| law.command(&input(p, tv, w)).mode;
+        assert_eq!(mode(DVec2::ZERO, DVec2::ZERO), GuidanceMode::Nominal);
+        assert!(matches!(
+            mode(DVec2::new(5.0, 0.0), DVec2::ZERO),
+            GuidanceMode::RadiusAdapted { radius_m } if radius_m > 40.0
+        ));
+        assert_eq!(
+            mode(DVec2::ZERO, DVec2::new(0.0, 13.0)),
+            GuidanceMode::StationKeeping
+        );
+        assert_eq!(
+            mode(DVec2::ZERO, DVec2::new(0.0, 22.0)),
+            GuidanceMode::MinimumDrift
+        );
+    }
+
+    #[test]
+    fn bad_input_gives_finite_commands() {
+        let law = TlvfgPlus::new(f64::NAN, OrbitDirection::Ccw);
+        for p in [DVec2::ZERO, DVec2::NAN, DVec2::splat(1e300)] {
+            for w in [DVec2::ZERO, DVec2::NAN, DVec2::new(1e300, 0.0)] {
+                let mut i = input(p, DVec2::ZERO, w);
+                i.dt_s = f64::NAN;
+                let cmd = law.command(&i);
+                assert!(
+                    cmd.heading_rad.is_finite() && cmd.speed_m_s.is_finite(),
+                    "{p} {w}"
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,316 @@
+//! Feasibility of the relative standoff orbit (eq. P2-P8 of [`crate::plus`]): the airspeed
+//! schedule along the orbit, the heading rate it needs, and the plan (fly the orbit,
+//! adapt its radius, hold station or minimise the drift).
+
+use std::f64::consts::TAU;
+
+use glam::DVec2;
+use standoff_geometry::{angle_of, wrap_angle};
+
+use crate::{GuidanceMode, OrbitDirection, UavLimits};
+
+/// Phases sampled around the orbit by [`orbit_turn_ratio`].
+const PHASES: usize = 240;
+/// Downwind airspeeds tried by [`plan_orbit`] across the speed band.
+const SPEED_STEPS: usize = 16;
+
+/// Airspeed band `[lo, hi]` of the limits (`lo <= hi`, both finite and non-negative).
+pub(crate) fn speed_band(limits: &UavLimits) -> (f64, f64) {
+    let hi = limits.clamp_speed(f64::MAX);
+    let lo = limits.clamp_speed(0.0).min(hi);
+    (lo, hi)
+}
+
+/// Airspeed and relative speed at one phase of the orbit (eq. P7).
+///
+/// `t_hat` is the unit orbit tangent (direction of the relative velocity), `drift_vel`
+/// the drift `d = wind - target_vel`, `rel_speed_m_s` the nominal relative speed `s0`.
+/// The airspeed is `V = clamp(|s0 t_hat - d|, lo, hi)` and the relative speed the forward
+/// root `s = d_t + sqrt(V^2 - d_n^2)` of `|s t_hat - d| = V`. `None` when the tangent
+/// cannot be flown at that airspeed (`V < |d_n|`, or `s <= 0`).
+pub(crate) fn schedule_at(
+    t_hat: DVec2,
+    drift_vel: DVec2,
+    rel_speed_m_s: f64,
+    lo: f64,
+    hi: f64,
+) -> Option<(f64, f64)> {
+    let v = (rel_speed_m_s * t_hat - drift_vel).length().clamp(lo, hi);
+    let d_t = drift_vel.dot(t_hat);
+    let d_n = drift_vel.perp_dot(t_hat);
+    let disc = (v - d_n.abs()) * (v + d_n.abs());
+    if disc < 0.0 {
+        return None;
+    }
+    let s = d_t + disc.sqrt();
+    (s > 0.0 && s.is_finite()).then_some((v, s))
+}
+
+/// Feasibility ratio of the relative orbit of radius 1 m (eq. P8): the largest, over the
+/// orbit, of the heading rate the orbit needs (eq. P4-P5, by central differences over
+/// 240 phases, one of them exactly downwind) divided by the turn-rate limit at the
+/// airspeed flown there ([`UavLimits::turn_rate_limit_rad_s`]).
+///
+/// The heading rate scales as `1 / R` for a fixed schedule, so an orbit of radius `R`
+/// needs `orbit_turn_ratio / R` of the turn limit and can be flown iff
+/// `R >= orbit_turn_ratio`: the returned value is the smallest feasible radius (m).
+///
+/// Edges: `+inf` when some phase cannot be flown at all (eq. P7 gives no airspeed) or the
+/// turn-rate limit is zero; a non-finite drift counts as zero.
+///
+/// ```
+/// use glam::DVec2;
+/// use standoff_guidance::{OrbitDirection, UavLimits};
+/// use standoff_guidance::plus::orbit_turn_ratio;
+/// // Calm air, stationary target, 14 m/s: the turn-limit radius V / w.
+/// let limits = UavLimits::constant_speed(14.0, 30f64.to_radians());
+/// let r_min = orbit_turn_ratio(DVec2::ZERO, 14.0, OrbitDirection::Ccw, &limits);
+/// assert!((r_min - 14.0 / 30f64.to_radians()).abs() < 1e-9);
+/// ```
+pub fn orbit_turn_ratio(
+    drift_vel: DVec2,
+    rel_speed_m_s: f64,
+    direction: OrbitDirection,
+    limits: &UavLimits,
+) -> f64 {
+    let d = if drift_vel.is_finite() {
+        drift_vel
+    } else {
+        DVec2::ZERO
+    };
+    let (lo, hi) = speed_band(limits);
+    let axis = d.try_normalize().unwrap_or(DVec2::X);
+    let sigma = direction.sign();
+    let dphi = TAU / PHASES as f64;
+    let mut pts = Vec::with_capacity(PHASES);
+    for j in 0..PHASES {
+        let t_hat = DVec2::from_angle(sigma * dphi * j as f64).rotate(axis);
+        let Some((v, s)) = schedule_at(t_hat, d, rel_speed_m_s, lo, hi) else {
+            return f64::INFINITY;
+        };
+        pts.push((angle_of(s * t_hat - d), v, s));
+    }
+    let mut worst: f64 = 0.0;
+    for j in 0..PHASES {
+        let (th_prev, _, s_prev) = pts[(j + PHASES - 1) % PHASES];
+        let (_, v, s) = pts[j];
+        let (th_next, _, s_next) = pts[(j + 1) % PHASES];
+        // Time over the two half-intervals at radius 1 (mean of 1/s over each interval).
+        let dt = 0.5 * dphi * (1.0 / s_prev + 2.0 / s + 1.0 / s_next);
+        let rate = wrap_angle(th_next - th_prev).abs() / dt;
+        let limit = limits.turn_rate_limit_rad_s(v);
+        let ratio = if rate == 0.0 { 0.0 } else { rate / limit };
+        if !ratio.is_finite() {
+            return f64::INFINITY;
+        }
+        worst = worst.max(ratio);
+    }
+    worst
+}
+
+/// Lower bound on the radius of any forward relative orbit (eq. P9): at the downwind
+/// point the air velocity is `(s - D) t_hat` with `s - D >= speed_min` and the heading rate
+/// is `s^2 / (R (s - D))`, so `R >= min_{s >= D + v_min} s^2 / ((s - D) w_max)`; for
+/// `D <= v_min` this is `(D + v_min)^2 / (v_min w_max)`.
+///
+/// `w_max` is the turn-rate limit at `v_min` (the slowest airspeed; with a minimum turn
+/// radius it is the binding one). Edges: `+inf` for a zero turn rate or `v_min = D = 0`.
+///
+/// ```
+/// use standoff_guidance::UavLimits;
+/// use standoff_guidance::plus::forward_orbit_radius_bound_m;
+/// let limits = UavLimits { speed_min_m_s: 10.0, speed_max_m_s: 20.0,
+///     turn_rate_max_rad_s: 30f64.to_radians(), min_turn_radius_m: None };
+/// // A target at 5 m/s in calm air: no forward orbit below 42.97 m.
+/// let r = forward_orbit_radius_bound_m(5.0, &limits);
+/// assert!((r - 225.0 / (10.0 * 30f64.to_radians())).abs() < 1e-9);
+/// ```
+pub fn forward_orbit_radius_bound_m(drift_m_s: f64, limits: &UavLimits) -> f64 {
+    let (lo, _) = speed_band(limits);
+    let dd = if drift_m_s.is_finite() {
+        drift_m_s.abs()
+    } else {
+        0.0
+    };
+    // s^2 / (s - D) is smallest at s = 2 D; the constraint is s >= D + lo.
+    let s = (dd + lo).max(2.0 * dd);
+    let v = s - dd;
+    let w = limits.turn_rate_limit_rad_s(v);
+    let r = s * s / (v * w);
+    if r.is_finite() { r } else { f64::INFINITY }
+}
+
+/// What [`plan_orbit`] decided for the current drift.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OrbitPlan {
+    /// What the law does ([`GuidanceMode`]).
+    pub mode: GuidanceMode,
+    /// Radius of the orbit flown (m): the requested one, or the adapted one.
+    pub radius_m: f64,
+    /// Nominal relative speed `s0` along the orbit (m/s, eq. P7).
+    pub rel_speed_m_s: f64,
+    /// Smallest feasible radius with that schedule (m, [`orbit_turn_ratio`]); `+inf`
+    /// when no forward orbit can be flown.
+    pub min_radius_m: f64,
+}
+
+/// Plans the orbit for drift `drift_vel = wind - target_vel` (eq. P8, P10-P11):
+///
+/// - `|d| > speed_max`: [`GuidanceMode::MinimumDrift`] (no orbit, no station).
+/// - Otherwise the downwind airspeeds `v_min + k (v_max - v_min) / 15` are tried in turn
+///   (relative speed `s0 = |d| + v_dw`, eq. P7): the first, i.e. slowest, that flies the
+///   requested radius gives [`GuidanceMode::Nominal`]. For a stationary target in calm
+///   air that is `v_min`, the paper's desired speed for a target slower than the UAV.
+/// - If none does and `|d| >= v_min`: [`GuidanceMode::StationKeeping`] (an upwind station
+///   on the circle can be held with airspeed `|d|`).
+/// - Else [`GuidanceMode::RadiusAdapted`] with the smallest feasible radius over the
+///   schedules tried (if none is finite: [`GuidanceMode::MinimumDrift`]).
+///
+/// Edges: a non-finite drift counts as zero; a NaN or negative radius as 0.
+pub fn plan_orbit(
+    radius_m: f64,
+    direction: OrbitDirection,
+    drift_vel: DVec2,
+    limits: &UavLimits,
+) -> OrbitPlan {
+    let d = if drift_vel.is_finite() {
+        drift_vel
+    } else {
+        DVec2::ZERO
+    };
+    let radius = if radius_m > 0.0 { radius_m } else { 0.0 };
+    let dd = d.length();
+    let (lo, hi) = speed_band(limits);
+    let no_orbit = |mode| OrbitPlan {
+        mode,
+        radius_m: radius,
+        rel_speed_m_s: 0.0,
+        min_radius_m: f64::INFINITY,
+    };
+    if dd > hi || hi == 0.0 {
+        return no_orbit(GuidanceMode::MinimumDrift);
+    }
+    let mut best: Option<(f64, f64)> = None; // (min radius, s0)
+    for k in 0..SPEED_STEPS {
+        let v_dw = lo + (hi - lo) * k as f64 / (SPEED_STEPS - 1) as f64;
+        let s0 = dd + v_dw;
+        if s0 <= 0.0 {
+            continue;
+        }
+        let r_min = orbit_turn_ratio(d, s0, direction, limits);
+        if r_min <= radius {
+            return OrbitPlan {
+                mode: GuidanceMode::Nominal,
+                radius_m: radius,
+                rel_speed_m_s: s0,
+                min_radius_m: r_min,
+            };
+        }
+        if best.is_none_or(|(r, _)| r_min < r) {
+            best = Some((r_min, s0));
+        }
+        if lo == hi {
+            break;
+        }
+    }
+    if dd >= lo {
+        return no_orbit(GuidanceMode::StationKeeping);
+    }
+    match best {
+        Some((r_min, s0)) if r_min.is_finite() => OrbitPlan {
+            mode: GuidanceMode::RadiusAdapted { radius_m: r_min },
+            radius_m: r_min,
+            rel_speed_m_s: s0,
+            min_radius_m: r_min,
+        },
+        _ => no_orbit(GuidanceMode::MinimumDrift),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_abs_diff_eq;
+
+    fn band_limits() -> UavLimits {
+        UavLimits {
+            speed_min_m_s: 10.0,
+            speed_max_m_s: 20.0,
+            turn_rate_max_rad_s: 30f64.to_radians(),
+            min_turn_radius_m: None,
+        }
+    }
+
+    #[test]
+    fn constant_relative_speed_matches_closed_form_p6() {
+        // |d| = 5, s0 = 15: airspeed 10..20, inside the band, so s is constant and the
+        // worst heading rate is s^2 / (R (s - D)) at the downwind point (eq. P6).
+        let w = 30f64.to_radians();
+        for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
+            for d in [DVec2::new(-5.0, 0.0), DVec2::new(3.0, 4.0)] {
+                let r = orbit_turn_ratio(d, 15.0, dir, &band_limits());
+                assert_abs_diff_eq!(r, 225.0 / (10.0 * w), epsilon = 1e-3 * r);
+            }
+        }
+    }
+
+    #[test]
+    fn constant_airspeed_matches_the_ground_speed_formula() {
+        // Constant airspeed V in drift D: heading rate s chi_dot / (a . t) is largest
+        // downwind, (V + D)^2 / (R V).
+        let limits = UavLimits::constant_speed(14.0, 30f64.to_radians());
+        let r = orbit_turn_ratio(DVec2::new(0.0, 2.0), 16.0, OrbitDirection::Ccw, &limits);
+        assert_abs_diff_eq!(r, 256.0 / (14.0 * 30f64.to_radians()), epsilon = 1e-3 * r);
+    }
+
+    #[test]
+    fn bound_p9_is_a_lower_bound_of_every_schedule() {
+        let limits = band_limits();
+        for dd in [0.0, 2.0, 5.0, 7.0, 9.5] {
+            let bound = forward_orbit_radius_bound_m(dd, &limits);
+            for k in 0..20 {
+                let s0 = dd + 10.0 + k as f64;
+                let r = orbit_turn_ratio(DVec2::new(dd, 0.0), s0, OrbitDirection::Ccw, &limits);
+                assert!(r >= bound * (1.0 - 1e-3), "D {dd} s0 {s0}: {r} < {bound}");
+            }
+        }
+    }
+
+    #[test]
+    fn plan_picks_the_mode_by_drift() {
+        let l = band_limits();
+        let ccw = OrbitDirection::Ccw;
+        // Calm: orbit at the minimum speed (paper's desired speed rule).
+        let p = plan_orbit(30.0, ccw, DVec2::ZERO, &l);
+        assert_eq!(p.mode, GuidanceMode::Nominal);
+        assert_abs_diff_eq!(p.rel_speed_m_s, 10.0, epsilon = 1e-12);
+        // Target at 5 m/s: 30 m cannot be flown, the adapted radius is the P9 bound.
+        let p = plan_orbit(30.0, ccw, DVec2::new(-5.0, 0.0), &l);
+        let GuidanceMode::RadiusAdapted { radius_m } = p.mode else {
+            panic!("{p:?}")
+        };
+        assert_abs_diff_eq!(radius_m, 225.0 / (10.0 * 30f64.to_radians()), epsilon = 0.1);
+        // Wind 13 m/s: station keeping; 22 m/s: minimum drift.
+        let p = plan_orbit(30.0, ccw, DVec2::new(13.0, 0.0), &l);
+        assert_eq!(p.mode, GuidanceMode::StationKeeping);
+        let p = plan_orbit(30.0, ccw, DVec2::new(0.0, -22.0), &l);
+        assert_eq!(p.mode, GuidanceMode::MinimumDrift);
+    }
+
+    #[test]
+    fn degenerate_limits_and_drift() {
+        let mut l = band_limits();
+        l.turn_rate_max_rad_s = 0.0;
+        let p = plan_orbit(30.0, OrbitDirection::Cw, DVec2::new(1.0, 0.0), &l);
+        assert_eq!(p.mode, GuidanceMode::MinimumDrift);
+        let p = plan_orbit(f64::NAN, OrbitDirection::Cw, DVec2::NAN, &band_limits());
+        assert!(p.radius_m.is_finite());
+        assert!(
+            orbit_turn_ratio(DVec2::NAN, 10.0, OrbitDirection::Ccw, &band_limits()).is_finite()
+        );
+        assert_eq!(
+            forward_orbit_radius_bound_m(0.0, &UavLimits::constant_speed(0.0, 1.0)),
+            f64::INFINITY
+        );
+    }
+}

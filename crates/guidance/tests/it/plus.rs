@@ -1,0 +1,228 @@
+//! `tlvfg-plus` against issue 9's Done-when, flown through the sim's sampled loop
+//! (sample, command, turn-limited heading-then-move step; metrics as standoff-sim's).
+
+use approx::assert_abs_diff_eq;
+use glam::DVec2;
+use standoff_guidance::plus::forward_orbit_radius_bound_m;
+use standoff_guidance::{
+    GuidanceInput, GuidanceLaw, GuidanceMode, OrbitDirection, TPlusLvfg, TlvfgPlus, UavLimits,
+    UavState, asb_bound_tlvfg,
+};
+
+/// Issue 9's UAV: 10-20 m/s, 30 deg/s.
+fn band_limits() -> UavLimits {
+    UavLimits {
+        speed_min_m_s: 10.0,
+        speed_max_m_s: 20.0,
+        turn_rate_max_rad_s: 30f64.to_radians(),
+        min_turn_radius_m: None,
+    }
+}
+
+/// Wind `speed_m_s` blowing toward `toward_deg`.
+fn wind(speed_m_s: f64, toward_deg: f64) -> DVec2 {
+    speed_m_s * DVec2::from_angle(toward_deg.to_radians())
+}
+
+/// The per-sample record of a run.
+struct Run {
+    ranges: Vec<f64>,
+    modes: Vec<GuidanceMode>,
+}
+
+impl Run {
+    /// Index of the first sample within `tol` of `radius` (the sim's `time_to_orbit`).
+    fn orbit_index(&self, radius: f64, tol: f64) -> Option<usize> {
+        self.ranges.iter().position(|r| (r - radius).abs() <= tol)
+    }
+    /// Share of samples from `from` on within `fov`.
+    fn fov_fraction_from(&self, from: usize, fov: f64) -> f64 {
+        let s = &self.ranges[from..];
+        s.iter().filter(|r| **r <= fov).count() as f64 / s.len() as f64
+    }
+    /// RMS of `r - radius` over the second half (the sim's default steady window).
+    fn rms_second_half(&self, radius: f64) -> f64 {
+        let s = &self.ranges[self.ranges.len() / 2..];
+        (s.iter().map(|r| (r - radius).powi(2)).sum::<f64>() / s.len() as f64).sqrt()
+    }
+}
+
+/// Flies `law` for `duration_s` at `dt_s = 1` against a target starting at the origin
+/// with constant `target_vel`, samples `k = 0..=steps` as standoff-sim does.
+fn fly(
+    law: &dyn GuidanceLaw,
+    limits: UavLimits,
+    mut uav: UavState,
+    target_vel: DVec2,
+    wind_vel: DVec2,
+    duration_s: f64,
+) -> Run {
+    let dt = 1.0;
+    let steps = (duration_s / dt) as usize;
+    let mut target = DVec2::ZERO;
+    let mut run = Run {
+        ranges: Vec::new(),
+        modes: Vec::new(),
+    };
+    for k in 0..=steps {
+        let input = GuidanceInput {
+            rel_pos: uav.pos - target,
+            target_vel,
+            wind_vel,
+            uav,
+            limits,
+            dt_s: dt,
+        };
+        let cmd = law.command(&input);
+        run.ranges.push(input.rel_pos.length());
+        run.modes.push(cmd.mode);
+        if k < steps {
+            uav.step(&cmd, &limits, wind_vel, dt);
+            target += dt * target_vel;
+        }
+    }
+    run
+}
+
+/// Fig. 13 start: (100, 100) m heading away from the target, 14 m/s.
+fn fig13_start() -> UavState {
+    UavState::new(DVec2::new(100.0, 100.0), 45f64.to_radians(), 14.0)
+}
+
+/// Fig. 13's target: 5 m/s toward pi/10 (18 deg) from the origin.
+fn fig13_target() -> DVec2 {
+    5.0 * DVec2::from_angle(18f64.to_radians())
+}
+
+#[test]
+fn calm_stationary_orbit_flies_at_min_speed_and_reaches_prop3_bias() {
+    let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    let run = fly(
+        &plus,
+        band_limits(),
+        fig13_start(),
+        DVec2::ZERO,
+        DVec2::ZERO,
+        300.0,
+    );
+    assert!(run.modes.iter().all(|m| *m == GuidanceMode::Nominal));
+    // Orbit at v_min = 10 m/s: the chord-midpoint polygon of Prop. 3(i) with L = 10 m.
+    let expect = asb_bound_tlvfg(30.0, 10.0, 1.0);
+    assert_abs_diff_eq!(run.rms_second_half(30.0), expect, epsilon = 1e-3);
+    let tlvfg = TPlusLvfg::new(30.0, OrbitDirection::Ccw);
+    let paper = fly(
+        &tlvfg,
+        band_limits(),
+        fig13_start(),
+        DVec2::ZERO,
+        DVec2::ZERO,
+        300.0,
+    );
+    assert!(run.rms_second_half(30.0) < 0.6 * paper.rms_second_half(30.0));
+}
+
+#[test]
+fn slow_target_in_wind_is_orbited_nominally_and_closer_than_tlvfg() {
+    // Drift |wind - target| about 3 m/s: a 60 m orbit is feasible with the schedule.
+    let tv = 2.0 * DVec2::from_angle(18f64.to_radians());
+    let w = wind(1.5, -45.0);
+    let plus = TlvfgPlus::new(60.0, OrbitDirection::Cw);
+    let run = fly(&plus, band_limits(), fig13_start(), tv, w, 600.0);
+    let half = &run.modes[run.modes.len() / 2..];
+    assert!(half.iter().all(|m| *m == GuidanceMode::Nominal));
+    let i = run.orbit_index(60.0, 2.0).expect("orbit reached");
+    assert_eq!(run.fov_fraction_from(i, 80.0), 1.0);
+    let paper = fly(
+        &TPlusLvfg::new(60.0, OrbitDirection::Cw),
+        band_limits(),
+        fig13_start(),
+        tv,
+        w,
+        600.0,
+    );
+    let (a, b) = (run.rms_second_half(60.0), paper.rms_second_half(60.0));
+    assert!(a < 1.0 && a < b, "plus {a}, tlvfg {b}");
+}
+
+/// Issue 9's fig13 rows (target 5 m/s, wind 0 and 2 m/s, R = 30 m, FOV 50 m): by (P9) no
+/// forward orbit below about 40-43 m exists with a 10 m/s minimum airspeed and 30 deg/s,
+/// so the Done-when's `standoff_rms_m <= 3` about 30 m cannot be met by any law. What is
+/// asserted: the law reports the adaptation with the (P9) radius, holds that orbit
+/// tightly, and keeps the target in view from the moment it reaches it.
+#[test]
+fn fig13_moving_target_flies_the_smallest_feasible_orbit_in_view() {
+    for w in [DVec2::ZERO, wind(2.0, -45.0)] {
+        let drift = (w - fig13_target()).length();
+        let bound = forward_orbit_radius_bound_m(drift, &band_limits());
+        assert!(bound > 33.0, "30 m (+- 3) would be flyable: bound {bound}");
+        let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+        let run = fly(
+            &plus,
+            band_limits(),
+            fig13_start(),
+            fig13_target(),
+            w,
+            300.0,
+        );
+        let GuidanceMode::RadiusAdapted { radius_m } = *run.modes.last().unwrap() else {
+            panic!("mode {:?}", run.modes.last())
+        };
+        assert_abs_diff_eq!(radius_m, bound, epsilon = 0.01 * bound);
+        let i = run
+            .orbit_index(radius_m, 2.0)
+            .expect("adapted orbit reached");
+        assert_eq!(run.fov_fraction_from(i, 50.0), 1.0);
+        // Held within the sampled bias of the adapted circle.
+        let about_adapted = run.rms_second_half(radius_m);
+        assert!(about_adapted < 1.5, "rms about {radius_m}: {about_adapted}");
+    }
+}
+
+/// Wind 13 m/s, stationary target: no forward orbit of 30 m (P9 bound about 101 m), but
+/// the drift is inside the airspeed band, so the law holds station upwind on the circle.
+#[test]
+fn wind_13_holds_station_upwind_in_view() {
+    let w = wind(13.0, -45.0);
+    let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    let run = fly(&plus, band_limits(), fig13_start(), DVec2::ZERO, w, 300.0);
+    let i = run.orbit_index(30.0, 2.0).expect("station reached");
+    assert_eq!(run.fov_fraction_from(i, 50.0), 1.0);
+    assert!(run.modes.iter().all(|m| *m == GuidanceMode::StationKeeping));
+    assert!(run.rms_second_half(30.0) < 0.1);
+    let paper = fly(
+        &TPlusLvfg::new(30.0, OrbitDirection::Ccw),
+        band_limits(),
+        fig13_start(),
+        DVec2::ZERO,
+        w,
+        300.0,
+    );
+    let j = paper.orbit_index(30.0, 2.0).unwrap_or(0);
+    assert!(
+        paper.fov_fraction_from(j, 50.0) < 1.0,
+        "T+LVFG loses the target here"
+    );
+}
+
+/// Wind 22 m/s > v_max = 20 m/s: after the transient the range grows no faster than
+/// 1.05 x (22 - 20) m/s, and not slower than physics allows.
+#[test]
+fn wind_above_max_speed_drifts_at_the_physical_minimum() {
+    for toward in [-45.0, 90.0, 180.0] {
+        let w = wind(22.0, toward);
+        let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+        let run = fly(&plus, band_limits(), fig13_start(), DVec2::ZERO, w, 400.0);
+        assert!(run.modes.iter().all(|m| *m == GuidanceMode::MinimumDrift));
+        for k in 100..run.ranges.len() - 1 {
+            let rate = run.ranges[k + 1] - run.ranges[k];
+            assert!(
+                rate <= 1.05 * 2.0,
+                "toward {toward}, t {k}: range rate {rate}"
+            );
+            assert!(
+                rate >= 0.95 * 2.0,
+                "toward {toward}, t {k}: faster than physics {rate}"
+            );
+        }
+    }
+}
