@@ -83,6 +83,7 @@
 //! `MinimumDrift` (P11). The regime follows the drift continuously: the station is on the
 //! circle the orbit would fly, and at `D = v_max` station keeping and minimum drift
 //! coincide (`a = -d` at `v_max`).
+//! [`report::ModeTally`] counts the modes of a run and words the summary sentence.
 //!
 //! # Not done
 //! - A *crab orbit* exists where station keeping is used: for `v_min < D < v_max` the
@@ -94,6 +95,7 @@
 pub mod air;
 pub mod fallback;
 pub mod orbit;
+pub mod report;
 
 use glam::DVec2;
 
@@ -105,6 +107,7 @@ use crate::{
 pub use air::{AirSolution, air_for_rel_vel};
 pub use fallback::{minimum_drift, station_keeping};
 pub use orbit::{OrbitPlan, forward_orbit_radius_bound_m, orbit_turn_ratio, plan_orbit};
+pub use report::ModeTally;
 
 /// `tlvfg-plus`: T+LVFG with speed schedule (P7), feasibility check and radius
 /// adaptation (P8), curvature feed-forward and lead (P13), station keeping (P10) and

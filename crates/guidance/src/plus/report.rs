@@ -1,0 +1,110 @@
+//! Counting the [`GuidanceMode`]s of a run and saying in one sentence what the law did
+//! (for run summaries).
+
+use crate::GuidanceMode;
+
+/// Per-mode sample counts of one UAV's run, with the largest adapted radius seen.
+///
+/// ```
+/// use standoff_guidance::GuidanceMode;
+/// use standoff_guidance::plus::ModeTally;
+/// let mut tally = ModeTally::default();
+/// assert_eq!(tally.sentence("uav0", 30.0), None); // nothing recorded
+/// tally.record(GuidanceMode::Nominal);
+/// tally.record(GuidanceMode::StationKeeping);
+/// let s = tally.sentence("uav0", 30.0).unwrap();
+/// assert!(s.contains("infeasible") && s.contains("held station upwind"));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ModeTally {
+    /// Samples in [`GuidanceMode::Nominal`].
+    pub nominal: u64,
+    /// Samples in [`GuidanceMode::RadiusAdapted`].
+    pub radius_adapted: u64,
+    /// Samples in [`GuidanceMode::StationKeeping`].
+    pub station_keeping: u64,
+    /// Samples in [`GuidanceMode::MinimumDrift`].
+    pub minimum_drift: u64,
+    /// Largest adapted radius seen (m); 0 if none.
+    pub max_adapted_radius_m: f64,
+}
+
+impl ModeTally {
+    /// Counts one sample's mode.
+    pub fn record(&mut self, mode: GuidanceMode) {
+        match mode {
+            GuidanceMode::Nominal => self.nominal += 1,
+            GuidanceMode::RadiusAdapted { radius_m } => {
+                self.radius_adapted += 1;
+                if radius_m.is_finite() {
+                    self.max_adapted_radius_m = self.max_adapted_radius_m.max(radius_m);
+                }
+            }
+            GuidanceMode::StationKeeping => self.station_keeping += 1,
+            GuidanceMode::MinimumDrift => self.minimum_drift += 1,
+        }
+    }
+
+    /// Samples recorded.
+    pub fn total(&self) -> u64 {
+        self.nominal + self.radius_adapted + self.station_keeping + self.minimum_drift
+    }
+
+    /// One sentence for a summary's warnings, naming UAV `name` and the requested radius:
+    /// that the orbit was infeasible and what the law did instead, with the share of
+    /// samples in each fallback. `None` when every sample was nominal (or none recorded).
+    pub fn sentence(&self, name: &str, radius_m: f64) -> Option<String> {
+        let total = self.total();
+        if total == self.nominal {
+            return None;
+        }
+        let pct = |n: u64| 100.0 * n as f64 / total as f64;
+        let mut did = Vec::new();
+        if self.radius_adapted > 0 {
+            did.push(format!(
+                "flew the smallest feasible orbit, radius up to {:.2} m ({:.0}% of samples)",
+                self.max_adapted_radius_m,
+                pct(self.radius_adapted)
+            ));
+        }
+        if self.station_keeping > 0 {
+            did.push(format!(
+                "held station upwind of the target on the circle, airspeed matched to the drift ({:.0}% of samples)",
+                pct(self.station_keeping)
+            ));
+        }
+        if self.minimum_drift > 0 {
+            did.push(format!(
+                "headed into the drift at maximum speed, drifting away at the minimum rate ({:.0}% of samples)",
+                pct(self.minimum_drift)
+            ));
+        }
+        Some(format!(
+            "{name}: the {radius_m} m orbit was infeasible (heading rate above the turn limit, or drift above the airspeed band); tlvfg-plus {}",
+            did.join("; ")
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sentence_names_every_fallback_used() {
+        let mut t = ModeTally::default();
+        for _ in 0..3 {
+            t.record(GuidanceMode::RadiusAdapted { radius_m: 42.97 });
+        }
+        t.record(GuidanceMode::MinimumDrift);
+        t.record(GuidanceMode::RadiusAdapted { radius_m: f64::NAN });
+        assert_eq!(t.total(), 5);
+        let s = t.sentence("plus", 30.0).unwrap();
+        assert!(s.starts_with("plus: the 30 m orbit was infeasible"), "{s}");
+        assert!(s.contains("42.97 m (80% of samples)"), "{s}");
+        assert!(s.contains("minimum rate (20% of samples)"), "{s}");
+        let mut nominal = ModeTally::default();
+        nominal.record(GuidanceMode::Nominal);
+        assert_eq!(nominal.sentence("x", 30.0), None);
+    }
+}
