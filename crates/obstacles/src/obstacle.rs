@@ -343,6 +343,26 @@ mod tests {
     }
 
     #[test]
+    fn rotated_rectangle_and_capsule_clearances() {
+        // A 4 x 2 rectangle turned 90 degrees: 1 m half-width along x, 2 m along y.
+        let rect = Obstacle::rectangle(
+            DVec2::ZERO,
+            DVec2::new(2.0, 1.0),
+            std::f64::consts::FRAC_PI_2,
+        )
+        .unwrap();
+        let d = rect.signed_distance_to_segment(DVec2::new(1.5, -5.0), DVec2::new(1.5, 5.0));
+        assert_abs_diff_eq!(d, 0.5, epsilon = 1e-9);
+        let d = rect.signed_distance_to_segment(DVec2::new(0.5, -5.0), DVec2::new(0.5, 5.0));
+        assert_abs_diff_eq!(d, -0.5, epsilon = 1e-6);
+        let cap = Obstacle::capsule(DVec2::ZERO, DVec2::new(10.0, 0.0), 2.0).unwrap();
+        let d = cap.signed_distance_to_segment(DVec2::new(5.0, 3.0), DVec2::new(5.0, 10.0));
+        assert_abs_diff_eq!(d, 1.0, epsilon = 1e-6); // GJK: iterative, ~1e-9 accurate
+        let d = cap.signed_distance_to_segment(DVec2::new(5.0, 1.0), DVec2::new(5.0, 10.0));
+        assert_abs_diff_eq!(d, -1.0, epsilon = 1e-6);
+    }
+
+    #[test]
     fn bad_input_is_rejected_with_the_value() {
         assert_eq!(
             Obstacle::circle(DVec2::new(f64::NAN, 0.0), 1.0)

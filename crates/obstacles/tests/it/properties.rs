@@ -77,3 +77,33 @@ proptest! {
         prop_assert!(path_clearance(&rest, &circles) > -1e-6);
     }
 }
+
+/// Any finite input, overlapping circles included and up to continental scale: no panic, no
+/// NaN, and the plan ends where it says.
+fn wild_circle() -> impl Strategy<Value = standoff_geometry::Circle> {
+    (-1e7..1e7f64, -1e7..1e7f64, 0.0..1e6f64)
+        .prop_map(|(x, y, r)| standoff_geometry::Circle::new(glam::DVec2::new(x, y), r))
+}
+
+proptest! {
+    #![proptest_config(crate::common::config(200))]
+
+    #[test]
+    fn no_panic_and_no_nan_for_wild_input(
+        circles in prop::collection::vec(wild_circle(), 0..12),
+        sx in -1e7..1e7f64, sy in -1e7..1e7f64, gx in -1e7..1e7f64, gy in -1e7..1e7f64,
+    ) {
+        let (start, goal) = (glam::DVec2::new(sx, sy), glam::DVec2::new(gx, gy));
+        let cfg = PaperConfig { max_expansions: 2_000, ..PaperConfig::default() };
+        for plan in [plan_exact(start, goal, &circles).unwrap(), plan_paper(start, goal, &circles, &cfg).unwrap()] {
+            prop_assert!(plan.path.length_m.is_finite());
+            prop_assert!(plan.goal.is_finite());
+            for piece in &plan.path.pieces {
+                prop_assert!(piece.start().is_finite() && piece.end().is_finite());
+            }
+            if plan.reachable && !plan.path.is_empty() {
+                prop_assert!(plan.path.end().unwrap().distance(plan.goal) <= 1e-6 * (1.0 + plan.goal.length()));
+            }
+        }
+    }
+}
