@@ -93,7 +93,10 @@ pub(super) struct Lane {
 ///
 /// Build one with [`RoadNetwork::new`], [`RoadNetwork::from_toml_str`] or
 /// [`RoadNetwork::from_geojson_str`].
-#[derive(Debug, Clone)]
+///
+/// Its `Debug` output is a summary (counts and reference), not the whole graph, so that
+/// models holding a network print readably.
+#[derive(Clone)]
 pub struct RoadNetwork {
     pub(super) nodes: Vec<DVec2>,
     pub(super) names: Vec<Option<String>>,
@@ -104,6 +107,19 @@ pub struct RoadNetwork {
     pub(super) component: Vec<usize>,
     pub(super) component_count: usize,
     pub(super) reference: Option<(f64, f64)>,
+}
+
+impl std::fmt::Debug for RoadNetwork {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RoadNetwork")
+            .field("nodes", &self.node_count())
+            .field("edges", &self.edge_count())
+            .field("lanes", &self.lane_count())
+            .field("intersections", &self.intersection_count())
+            .field("components", &self.component_count())
+            .field("reference", &self.reference)
+            .finish()
+    }
 }
 
 impl RoadNetwork {
@@ -449,6 +465,15 @@ mod tests {
             ],
         )
         .unwrap()
+    }
+
+    #[test]
+    fn debug_is_a_summary() {
+        let text = format!("{:?}", line(true));
+        assert_eq!(
+            text,
+            "RoadNetwork { nodes: 3, edges: 2, lanes: 2, intersections: 0, components: 1, reference: None }"
+        );
     }
 
     #[test]
