@@ -21,7 +21,8 @@
 //!   [`ObstacleField`] for why, and [`merge_overlapping`] / [`enclosing_circle`] for the
 //!   paper's non-overlapping precondition.
 //! - [`safety_margin_m`]: the inflation that keeps the flown segments of a turn-limited,
-//!   sampled UAV out of the real obstacle (derivation in its doc).
+//!   sampled UAV out of the real obstacle (derivation in its doc); [`wind_margin_m`], the
+//!   extra for a steady wind.
 //!
 //! Planning:
 //! - [`plan_exact`] (default): A* over the tangent graph, the exact shortest path.
@@ -74,7 +75,7 @@ mod tangents;
 pub use error::{ObstacleError, PlanError};
 pub use exact::plan_exact;
 pub use field::ObstacleField;
-pub use margin::safety_margin_m;
+pub use margin::{safety_margin_m, wind_margin_m};
 pub use merge::{enclosing_circle, merge_overlapping};
 pub use obstacle::Obstacle;
 pub use orbit::{OrbitBlockage, orbit_blockage};

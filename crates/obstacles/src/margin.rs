@@ -34,6 +34,11 @@
 ///    longer than a sample, the UAV can be up to one straight move `V dt` inside the inflated
 ///    boundary before a plan takes over; hence the extra `V dt`.
 ///
+/// Wind is not in this formula: in a steady wind of speed `W` the analysis holds in the
+/// air-mass frame, where the obstacle drifts at `W`; during a maximum-rate turn of up to half
+/// a circle (`pi / w` seconds) it comes at most `W pi / w` closer. Add
+/// [`wind_margin_m`] for that.
+///
 /// Not covered (documented limits): an obstacle that becomes known when the UAV is already
 /// within the margin, and a reversal to the *far* side of an obstacle while flying tangent
 /// to it at its inflated boundary (the max-rate turn then swings up to `2 r_d` towards the
@@ -75,6 +80,29 @@ pub fn safety_margin_m(speed_m_s: f64, turn_rate_max_rad_s: f64, dt_s: f64) -> f
     let turn = (turn_rate_max_rad_s * dt_s).min(std::f64::consts::PI);
     let r_d = step / (2.0 * (turn / 2.0).sin());
     r_d + step
+}
+
+/// Extra margin (m) for a steady wind of `wind_speed_m_s`: `W pi / w`, the drift of the
+/// obstacle relative to the air mass during a maximum-rate half turn (see
+/// [`safety_margin_m`]).
+///
+/// Edge cases: a wind speed that is not positive or NaN gives `0`; a turn rate that is not
+/// positive or NaN gives `f64::INFINITY` (for a positive wind).
+///
+/// ```
+/// use standoff_obstacles::wind_margin_m;
+/// let m = wind_margin_m(2.0, 30f64.to_radians());
+/// assert!((m - 12.0).abs() < 1e-9); // 2 m/s for the 6 s of a half turn at 30 deg/s
+/// assert_eq!(wind_margin_m(0.0, 0.5), 0.0);
+/// ```
+pub fn wind_margin_m(wind_speed_m_s: f64, turn_rate_max_rad_s: f64) -> f64 {
+    if wind_speed_m_s.is_nan() || wind_speed_m_s <= 0.0 {
+        return 0.0;
+    }
+    if turn_rate_max_rad_s.is_nan() || turn_rate_max_rad_s <= 0.0 {
+        return f64::INFINITY;
+    }
+    wind_speed_m_s * std::f64::consts::PI / turn_rate_max_rad_s
 }
 
 #[cfg(test)]

@@ -6,7 +6,9 @@ use crate::common::{field, outside, point};
 use glam::DVec2;
 use proptest::prelude::*;
 use standoff_geometry::Circle;
-use standoff_obstacles::{Obstacle, ObstacleField, PaperConfig, Planner, safety_margin_m};
+use standoff_obstacles::{
+    Obstacle, ObstacleField, PaperConfig, Planner, safety_margin_m, wind_margin_m,
+};
 use std::f64::consts::PI;
 
 const SPEED_M_S: f64 = 14.0;
@@ -45,11 +47,37 @@ fn fly_to(
     planner: Planner,
     turn_rate: f64,
     start: DVec2,
-    mut heading: f64,
+    heading: f64,
     goal_at: impl Fn(f64) -> DVec2,
     reach_m: f64,
 ) -> (f64, bool) {
-    let margin = safety_margin_m(SPEED_M_S, turn_rate, DT_S);
+    fly_in_wind(
+        field,
+        planner,
+        turn_rate,
+        start,
+        heading,
+        goal_at,
+        reach_m,
+        DVec2::ZERO,
+    )
+}
+
+/// As [`fly_to`] in a steady `wind_vel`: the heading is solved from the wind triangle so
+/// that the ground track runs along the plan, and the margin includes `wind_margin_m`.
+#[allow(clippy::too_many_arguments)]
+fn fly_in_wind(
+    field: &ObstacleField,
+    planner: Planner,
+    turn_rate: f64,
+    start: DVec2,
+    mut heading: f64,
+    goal_at: impl Fn(f64) -> DVec2,
+    reach_m: f64,
+    wind_vel: DVec2,
+) -> (f64, bool) {
+    let margin =
+        safety_margin_m(SPEED_M_S, turn_rate, DT_S) + wind_margin_m(wind_vel.length(), turn_rate);
     let mut pos = start;
     let mut worst = f64::INFINITY;
     for k in 0..400 {
@@ -59,13 +87,15 @@ fn fly_to(
             return (worst, true);
         }
         let plan = field.plan(&planner, pos, goal, t_s, margin).unwrap();
-        let desired = plan
-            .path
-            .direction_at_start()
-            .map_or(heading, |d| d.y.atan2(d.x));
+        let desired = plan.path.direction_at_start().map_or(heading, |d| {
+            // Air velocity V h with V h + wind along d: h = (d sqrt(V^2 - c^2) - perp(d) c) / V.
+            let c = d.perp_dot(wind_vel);
+            let h = d * (SPEED_M_S * SPEED_M_S - c * c).max(0.0).sqrt() - d.perp() * c;
+            h.y.atan2(h.x)
+        });
         let max_turn = turn_rate * DT_S;
         heading = wrap(heading + wrap(desired - heading).clamp(-max_turn, max_turn));
-        let next = pos + DVec2::from_angle(heading) * SPEED_M_S * DT_S;
+        let next = pos + (DVec2::from_angle(heading) * SPEED_M_S + wind_vel) * DT_S;
         worst = worst.min(field.segment_clearance_m(pos, next, t_s));
         pos = next;
     }
@@ -96,10 +126,36 @@ proptest! {
         let turn_rate = turn_deg_s.to_radians();
         let margin = safety_margin_m(SPEED_M_S, turn_rate, DT_S);
         let inflated: Vec<_> = circles.iter().map(|c| c.inflated(margin)).collect();
-        // Start far enough out to turn onto any first leg; goal outside the inflated discs.
-        prop_assume!(outside(start, &inflated, margin) && outside(goal, &inflated, 0.0));
+        // Start and goal anywhere outside the inflated discs, the start with any heading.
+        prop_assume!(outside(start, &inflated, 0.0) && outside(goal, &inflated, 0.0));
         let planner = if paper { Planner::Paper(PaperConfig::default()) } else { Planner::Exact };
         let (clearance, _) = fly(&circle_field(&circles), planner, turn_rate, start, heading, goal);
+        prop_assert!(clearance >= 0.0, "clearance {clearance}");
+    }
+}
+
+proptest! {
+    #![proptest_config(crate::common::config(40))]
+
+    /// In a steady wind of up to 5 m/s (a third of the airspeed) with the wind allowance
+    /// added, the flown segments keep out of the obstacles too.
+    #[test]
+    fn flown_segments_keep_clear_in_wind(
+        circles in field(8),
+        start in point(),
+        goal in point(),
+        heading in -PI..PI,
+        wind_speed in 0.0..5.0f64,
+        wind_dir in -PI..PI,
+    ) {
+        let turn_rate = 30f64.to_radians();
+        let wind_vel = DVec2::from_angle(wind_dir) * wind_speed;
+        let margin = safety_margin_m(SPEED_M_S, turn_rate, DT_S) + wind_margin_m(wind_speed, turn_rate);
+        let inflated: Vec<_> = circles.iter().map(|c| c.inflated(margin)).collect();
+        prop_assume!(outside(start, &inflated, 0.0) && outside(goal, &inflated, 0.0));
+        let (clearance, _) = fly_in_wind(
+            &circle_field(&circles), Planner::Exact, turn_rate, start, heading, |_| goal, SPEED_M_S * DT_S, wind_vel,
+        );
         prop_assert!(clearance >= 0.0, "clearance {clearance}");
     }
 }
