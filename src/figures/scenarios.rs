@@ -33,6 +33,13 @@ pub fn scenario_files(dir: &Path, id: &str) -> Result<Vec<PathBuf>, CliError> {
     Ok(files)
 }
 
+/// `x` rounded to 0.001 (mm for positions, ms for times): the trajectory CSVs are for
+/// plotting, the exact values are in `standoff run --out`'s trajectory.csv.
+fn mm(x: f64) -> f64 {
+    let r = (x * 1000.0).round() / 1000.0;
+    if r == 0.0 { 0.0 } else { r }
+}
+
 /// One run: its plot panel, its CSV rows and a one-line metric note per UAV.
 fn run_file(path: &Path) -> Result<(TrajectoryPlot, Vec<String>, Vec<String>), CliError> {
     let scenario = standoff_sim::load_scenario(path).map_err(scenario_error)?;
@@ -52,12 +59,12 @@ fn run_file(path: &Path) -> Result<(TrajectoryPlot, Vec<String>, Vec<String>), C
                     Cell::Text(&stem),
                     Cell::Text(&cfg.name),
                     Cell::Text(cfg.law.key()),
-                    Cell::Num(s.t_s),
-                    Cell::Num(u.pos.x),
-                    Cell::Num(u.pos.y),
-                    Cell::Num(s.target_pos.x),
-                    Cell::Num(s.target_pos.y),
-                    Cell::Num(u.range_m),
+                    Cell::Num(mm(s.t_s)),
+                    Cell::Num(mm(u.pos.x)),
+                    Cell::Num(mm(u.pos.y)),
+                    Cell::Num(mm(s.target_pos.x)),
+                    Cell::Num(mm(s.target_pos.y)),
+                    Cell::Num(mm(u.range_m)),
                 ]);
             }
         }

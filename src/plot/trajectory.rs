@@ -222,8 +222,32 @@ pub fn draw_panel<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Height (px) of panels `panel_px` wide: square for square-ish data, lower for wide data
+/// (the median width/height ratio of the panels' boxes, clamped to [1, 2.5], plus room for
+/// the title and the x axis), so long tracks are not drawn as a thin line in a square.
+pub fn panel_height_px(panels: &[TrajectoryPlot], panel_px: u32) -> u32 {
+    let mut ratios: Vec<f64> = panels
+        .iter()
+        .map(|p| p.bounds())
+        .filter(|b| !b.is_empty())
+        .map(|b| {
+            let span = (b.max - b.min).max(DVec2::splat(1.0));
+            span.x / span.y
+        })
+        .collect();
+    ratios.sort_by(f64::total_cmp);
+    let ratio = ratios
+        .get(ratios.len() / 2)
+        .copied()
+        .unwrap_or(1.0)
+        .clamp(1.0, 2.5);
+    let overhead = 2 * MARGIN_PX + X_LABEL_PX + 30;
+    let plot_w = f64::from(panel_px.saturating_sub(2 * MARGIN_PX + Y_LABEL_PX));
+    ((plot_w / ratio) as u32 + overhead).min(panel_px)
+}
+
 /// Renders panels into one SVG string laid out on a grid of `cols` columns, each panel
-/// `panel_px` pixels square. An empty panel list gives a blank SVG of one panel.
+/// `panel_px` pixels wide and [`panel_height_px`] high. An empty panel list gives a blank SVG of one panel.
 pub fn render_panels_svg(
     panels: &[TrajectoryPlot],
     cols: usize,
@@ -231,7 +255,8 @@ pub fn render_panels_svg(
 ) -> Result<String, PlotError> {
     let cols = cols.clamp(1, panels.len().max(1));
     let rows = panels.len().div_ceil(cols).max(1);
-    let size = (panel_px * cols as u32, panel_px * rows as u32);
+    let panel_h = panel_height_px(panels, panel_px);
+    let size = (panel_px * cols as u32, panel_h * rows as u32);
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
@@ -315,6 +340,16 @@ mod tests {
         assert!(render_svg(&p).is_ok());
         assert!(render_svg(&TrajectoryPlot::default()).is_ok());
         assert!(render_panels_svg(&[], 2, 300).is_ok());
+    }
+
+    #[test]
+    fn wide_data_gets_lower_panels() {
+        let mut wide = sample();
+        wide.uavs[0].path_m = vec![DVec2::ZERO, DVec2::new(3000.0, 10.0)];
+        assert_eq!(panel_height_px(&[sample()], 600), 600);
+        let h = panel_height_px(&[wide], 600);
+        assert!(h < 400 && h > 200, "{h}");
+        assert_eq!(panel_height_px(&[], 600), 600);
     }
 
     #[test]
