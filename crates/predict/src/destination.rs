@@ -15,15 +15,19 @@
 //! the UAV loitering; the paper does not cover this case. [`Planner::plan`] then picks the
 //! candidate closest to the particle estimate instead ([`DestinationKind::TowardEstimate`]).
 //!
-//! # Steering (what the simulator does with the destination)
+//! # Steering (what the caller does with the destination)
 //!
-//! The destination is the guidance reference for the next planning cycle, a virtual target
-//! point. [`steering_mode`] tells which mode applies: when the estimate lies inside the
-//! field of view of the UAV the target is being tracked, and the UAV orbits the destination
-//! with T+LVFG at the standoff radius ([`SteeringMode::OrbitDestination`]); otherwise it
-//! flies straight to the destination at full speed ([`SteeringMode::FlyToDestination`]) to
-//! regain the target. Candidates are drawn from the set reachable in one cycle, so either
-//! way the reference is one the UAV can reach.
+//! The destination is the guidance reference for the next planning cycle. [`steering_mode`]
+//! tells which mode applies. When the estimate lies inside the UAV's field of view the
+//! target is being tracked ([`SteeringMode::OrbitDestination`]): the UAV orbits with T+LVFG
+//! at the standoff radius. The reference to orbit is the caller's choice: the destination
+//! (the point most likely to keep the target in view), or the estimate itself, the paper's
+//! desired state ("positioned on a circle of fixed radius about the estimated target
+//! location", section 1), which is what `standoff-sim` does, with the estimate's mean
+//! velocity as the target velocity. When the estimate is out of view the UAV is searching
+//! ([`SteeringMode::FlyToDestination`]) and flies straight to the destination at full
+//! speed. Candidates are drawn from the set reachable in one cycle, so the destination is
+//! always one the UAV can reach.
 
 use glam::DVec2;
 use rand_pcg::Pcg64;
@@ -110,7 +114,7 @@ pub fn choose_destination(
 /// How the UAV steers toward a destination (see the [module docs](self)).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SteeringMode {
-    /// The estimate is in view: orbit the destination with T+LVFG.
+    /// The estimate is in view: orbit (the destination or the estimate) with T+LVFG.
     OrbitDestination,
     /// The estimate is out of view: fly straight to the destination.
     FlyToDestination,

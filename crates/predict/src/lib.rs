@@ -19,9 +19,9 @@
 //! | [`resample::systematic_resample`], [`resample::effective_sample_size`] | systematic resampling, ESS | |
 //! | [`detection::expected_detection_probability`], [`detection::DetectionFunction`] | expected probability of detection with a pluggable `D(x)` | eq. 17, eq. 19 |
 //! | [`ReachableRegion`] | the set reachable in one planning cycle and uniform-in-area candidate sampling | eq. 11, 3.3.2 |
-//! | [`CoverageIndex`] | fast exact weighted count of particles in a disc (per-row prefix sums over a fine grid); [`coverage_index::brute_force_weight_within`] is the reference | eq. 18-19 |
+//! | [`CoverageIndex`] | fast exact weighted count of particles in a disc (per-row prefix sums over a fine grid); [`coverage_index::CloudBounds`] answers discs holding all particles or none without it; [`coverage_index::brute_force_weight_within`] is the reference | eq. 18-19 |
 //! | [`choose_destination`], [`Planner`] | best candidate by eq. 19, ties by eq. 20; one planning cycle with reusable buffers | eq. 18-20 |
-//! | [`steering_mode`] | orbit the destination (estimate in view) or fly to it | 3 |
+//! | [`steering_mode`] | orbit (estimate in view) or fly to the destination ([steering](destination)) | 1, 3 |
 //!
 //! # Example: one planning cycle with road particles
 //!
