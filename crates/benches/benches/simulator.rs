@@ -1,0 +1,53 @@
+//! Criterion bench: one simulator step, the guidance-only simulator and a whole 600-step
+//! scenario.
+//!
+//! - `guidance_only/<law>`: 600 steps of `law.command` + `UavState::step`
+//!   ([`fly_guidance_only`]); throughput in UAV steps per second.
+//! - `step/<law>`: one such step.
+//! - `scenario_600/<law>`: [`standoff_sim::run`] of the 600-step benchmark scenario (sensor,
+//!   metrics, moving target, wind, every sample recorded), parsed once outside the loop;
+//!   throughput in UAV steps per second.
+
+// criterion_group!/criterion_main! generate undocumented items.
+#![allow(missing_docs)]
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use standoff_benches::{LAWS, fly_guidance_only, law, limits, scenario_toml, start_state};
+
+fn bench_simulator(c: &mut Criterion) {
+    let lim = limits();
+    let mut group = c.benchmark_group("guidance_only");
+    group.throughput(Throughput::Elements(600));
+    for key in LAWS {
+        let l = law(key);
+        group.bench_function(key, |b| {
+            b.iter(|| fly_guidance_only(&*l, black_box(start_state()), &lim, 600))
+        });
+    }
+    group.finish();
+
+    let mut group = c.benchmark_group("step");
+    for key in LAWS {
+        let l = law(key);
+        group.bench_function(key, |b| {
+            b.iter(|| fly_guidance_only(&*l, black_box(start_state()), &lim, 1))
+        });
+    }
+    group.finish();
+
+    let mut group = c.benchmark_group("scenario_600");
+    group.throughput(Throughput::Elements(600));
+    for key in LAWS {
+        let text = scenario_toml(key, 600, 1, false);
+        let scenario = standoff_sim::parse_scenario(&text, Path::new("bench.toml"))
+            .expect("the bench scenario is valid");
+        group.bench_function(key, |b| b.iter(|| standoff_sim::run(black_box(&scenario))));
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_simulator);
+criterion_main!(benches);

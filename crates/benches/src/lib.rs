@@ -1,0 +1,205 @@
+//! Fixtures shared by the criterion benches of the `standoff` workspace.
+//!
+//! The benches themselves live in `benches/` (run them with
+//! `cargo bench -p standoff-benches`; `docs/performance.md` lists the figures):
+//!
+//! | Bench | What it measures |
+//! | --- | --- |
+//! | `guidance` | one guidance-law evaluation ([`GuidanceLaw::command`] and [`GuidanceLaw::field`]) of LVFG, TVFG and T+LVFG |
+//! | `simulator` | one simulator step, the guidance-only simulator ([`fly_guidance_only`]) and a whole 600-step scenario through [`standoff_sim::run`] |
+//! | `sweep` | a Monte Carlo sweep ([`standoff_sim::sweep`]) on 1 and 2 threads |
+//!
+//! This library holds what the benches share: the benchmark scenario ([`scenario_toml`]),
+//! the guidance-only simulator loop ([`fly_guidance_only`]) and a spread of guidance inputs
+//! ([`guidance_inputs`]), so the tests below can check that the benches measure what they
+//! claim.
+//!
+//! # Example
+//!
+//! ```
+//! use standoff_benches::{LAWS, fly_guidance_only, law, start_state, limits};
+//! let lvfg = law(LAWS[0]);
+//! let end = fly_guidance_only(&*lvfg, start_state(), &limits(), 600);
+//! // After 600 s at 14 m/s the UAV orbits the 40 m circle about the origin.
+//! assert!((end.pos.length() - 40.0).abs() < 10.0);
+//! ```
+
+use glam::DVec2;
+use standoff_guidance::{
+    GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, Tvfg, UavLimits, UavState,
+};
+
+/// Standoff radius of every bench (m), the paper's 40 m.
+pub const RADIUS_M: f64 = 40.0;
+/// Airspeed of every bench (m/s), the paper's 14 m/s.
+pub const SPEED_M_S: f64 = 14.0;
+/// Sample period of every bench (s).
+pub const DT_S: f64 = 1.0;
+/// The laws benched, by scenario-file key.
+pub const LAWS: [&str; 3] = ["lvfg", "tvfg", "tlvfg"];
+
+/// The law for a scenario-file key of [`LAWS`] (counter-clockwise, [`RADIUS_M`]); an
+/// unknown key gives T+LVFG.
+pub fn law(key: &str) -> Box<dyn GuidanceLaw> {
+    match key {
+        "lvfg" => Box::new(Lvfg::new(RADIUS_M, OrbitDirection::Ccw)),
+        "tvfg" => Box::new(Tvfg::new(RADIUS_M, OrbitDirection::Ccw)),
+        _ => Box::new(TPlusLvfg::new(RADIUS_M, OrbitDirection::Ccw)),
+    }
+}
+
+/// The paper's UAV limits: constant 14 m/s, 30 deg/s turn rate.
+pub fn limits() -> UavLimits {
+    UavLimits::constant_speed(SPEED_M_S, 30f64.to_radians())
+}
+
+/// The start of every bench flight: (300 m, 200 m) heading east at [`SPEED_M_S`].
+pub fn start_state() -> UavState {
+    UavState::new(DVec2::new(300.0, 200.0), 0.0, SPEED_M_S)
+}
+
+/// The guidance-only simulator: `steps` heading-then-move steps of one UAV about a
+/// stationary target at the origin, in no wind, each one `law.command` and
+/// [`UavState::step`] and nothing else (no sensor, metrics or recording). Returns the end
+/// state. With `steps = 0` it returns `start`.
+pub fn fly_guidance_only(
+    law: &dyn GuidanceLaw,
+    start: UavState,
+    limits: &UavLimits,
+    steps: u64,
+) -> UavState {
+    let mut uav = start;
+    for _ in 0..steps {
+        let input = GuidanceInput {
+            rel_pos: uav.pos,
+            target_vel: DVec2::ZERO,
+            wind_vel: DVec2::ZERO,
+            uav,
+            limits: *limits,
+            dt_s: DT_S,
+        };
+        let cmd = law.command(&input);
+        uav.step(&cmd, limits, DVec2::ZERO, DT_S);
+    }
+    uav
+}
+
+/// `n` guidance inputs spread over a 600 m square about the target (a deterministic
+/// low-discrepancy pattern, some inside the standoff circle), with a 3 m/s target and a
+/// 4 m/s wind, so a bench over them sees every branch of the laws.
+pub fn guidance_inputs(n: usize) -> Vec<GuidanceInput> {
+    let limits = limits();
+    (0..n)
+        .map(|i| {
+            // Additive recurrence with the plastic number: well spread for any n.
+            let u = (i as f64 * 0.754_877_666_246_692_7).fract();
+            let v = (i as f64 * 0.569_840_290_998_053_2).fract();
+            let rel_pos = DVec2::new(600.0 * u - 300.0, 600.0 * v - 300.0);
+            GuidanceInput {
+                rel_pos,
+                target_vel: DVec2::new(3.0, 0.0),
+                wind_vel: DVec2::new(0.0, -4.0),
+                uav: UavState::new(rel_pos, (i as f64) * 0.1, SPEED_M_S),
+                limits,
+                dt_s: DT_S,
+            }
+        })
+        .collect()
+}
+
+/// The whole-scenario bench: one UAV flying `law` for `steps` steps of 1 s against a
+/// target moving at 5 m/s, 2 m/s wind; `[sweep]` adds `seeds` seeds and, when
+/// `with_grid`, a grid over two laws and two speeds.
+pub fn scenario_toml(law: &str, steps: u64, seeds: u64, with_grid: bool) -> String {
+    let grid = if with_grid {
+        "\"uavs[0].law\" = [\"lvfg\", \"tlvfg\"]\n\"uavs[0].speed_m_s\" = [12.0, 14.0]\n"
+    } else {
+        ""
+    };
+    format!(
+        r#"name = "bench"
+[sim]
+dt_s = 1.0
+duration_s = {steps}.0
+seed = 7
+
+[wind]
+speed_m_s = 2.0
+toward_deg = -45.0
+
+[[uavs]]
+name = "uav"
+law = "{law}"
+position_m = [300.0, 200.0]
+heading_deg = 0.0
+speed_m_s = 14.0
+turn_rate_max_deg_s = 30.0
+standoff_radius_m = 40.0
+fov_radius_m = 60.0
+
+[target]
+model = "constant-velocity"
+position_m = [0.0, 0.0]
+speed_m_s = 5.0
+heading_deg = 18.0
+
+[sweep]
+seeds = {seeds}
+{grid}"#
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    #[test]
+    fn guidance_only_loop_flies_the_simulator_trajectory() {
+        // The same flight through standoff_sim::run, stationary target and no wind: the
+        // guidance-only loop must end where the simulator's UAV ends.
+        for key in LAWS {
+            let text = format!(
+                "[sim]\ndt_s = 1.0\nduration_s = 600.0\n[[uavs]]\nlaw = \"{key}\"\n\
+                 position_m = [300.0, 200.0]\nheading_deg = 0.0\nspeed_m_s = 14.0\n\
+                 turn_rate_max_deg_s = 30.0\nstandoff_radius_m = 40.0\n\
+                 [target]\nmodel = \"stationary\"\nposition_m = [0.0, 0.0]\n"
+            );
+            let scenario = standoff_sim::parse_scenario(&text, Path::new("t.toml")).unwrap();
+            let result = standoff_sim::run(&scenario);
+            let sim_end = result.trajectory.last().unwrap().uavs[0].pos;
+            let end = fly_guidance_only(&*law(key), start_state(), &limits(), 600);
+            approx::assert_abs_diff_eq!(end.pos.x, sim_end.x, epsilon = 1e-9);
+            approx::assert_abs_diff_eq!(end.pos.y, sim_end.y, epsilon = 1e-9);
+        }
+    }
+
+    #[test]
+    fn zero_steps_return_the_start() {
+        let start = start_state();
+        assert_eq!(
+            fly_guidance_only(&*law("tlvfg"), start, &limits(), 0),
+            start
+        );
+    }
+
+    #[test]
+    fn inputs_cover_inside_and_outside_the_circle() {
+        let inputs = guidance_inputs(256);
+        assert_eq!(inputs.len(), 256);
+        let inside = inputs
+            .iter()
+            .filter(|i| i.rel_pos.length() < RADIUS_M)
+            .count();
+        assert!(inside > 0 && inside < 256, "inside = {inside}");
+    }
+
+    #[test]
+    fn bench_scenarios_are_valid() {
+        for key in LAWS {
+            let text = scenario_toml(key, 600, 4, true);
+            let scenario = standoff_sim::parse_scenario(&text, Path::new("b.toml")).unwrap();
+            assert_eq!(scenario.sim().steps, 600);
+        }
+    }
+}
