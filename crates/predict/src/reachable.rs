@@ -13,6 +13,8 @@
 //!   end point is at distance `V T sinc(w T / 2)` in the direction `theta + w T / 2`.
 //!   Turning is capped at one full revolution (`|w| T <= 2 pi`) per cycle.
 //!
+//! In wind, [`ReachableRegion::with_wind`] shifts the region by the wind times the horizon.
+//!
 //! # Sampling
 //!
 //! Both regions are star-shaped about the UAV, described in polar coordinates `(rho, psi)`
@@ -70,6 +72,8 @@ impl ReachLimits {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ReachableRegion {
     uav_pos: DVec2,
+    /// Ground displacement of the air mass over the horizon (wind times horizon), m.
+    drift: DVec2,
     heading_rad: f64,
     limits: ReachLimits,
     horizon_s: f64,
@@ -136,6 +140,7 @@ impl ReachableRegion {
         non_negative("horizon_s", horizon_s)?;
         Ok(Self {
             uav_pos,
+            drift: DVec2::ZERO,
             heading_rad,
             limits,
             horizon_s,
@@ -146,6 +151,33 @@ impl ReachableRegion {
     /// The UAV position the region is about.
     pub fn uav_pos(&self) -> DVec2 {
         self.uav_pos
+    }
+
+    /// The same region in a constant wind `wind_vel` (m/s): speeds are airspeeds, and the
+    /// air mass carries every end point by `wind_vel * horizon_s` (exact for both models,
+    /// as for the simulator's step `p += dt (V e(theta) + wind)`). A non-finite wind is
+    /// ignored.
+    ///
+    /// ```
+    /// use glam::DVec2;
+    /// use standoff_predict::reachable::{ReachLimits, ReachableModel, ReachableRegion};
+    /// let limits = ReachLimits {
+    ///     speed_min_m_s: 14.0, speed_max_m_s: 14.0, turn_rate_max_rad_s: 0.0, min_turn_radius_m: None,
+    /// };
+    /// let calm = ReachableRegion::new(DVec2::ZERO, 0.0, limits, 2.0, ReachableModel::HeadingThenMove)?;
+    /// let windy = calm.with_wind(DVec2::new(0.0, 5.0));
+    /// let mut rng = <rand_pcg::Pcg64 as rand::SeedableRng>::seed_from_u64(1);
+    /// assert_eq!(windy.sample(1, &mut rng), vec![DVec2::new(28.0, 10.0)]);
+    /// assert_eq!(windy.uav_pos(), DVec2::ZERO);
+    /// # Ok::<(), standoff_predict::PredictError>(())
+    /// ```
+    pub fn with_wind(mut self, wind_vel: DVec2) -> Self {
+        self.drift = if wind_vel.is_finite() {
+            wind_vel * self.horizon_s
+        } else {
+            DVec2::ZERO
+        };
+        self
     }
 
     /// Largest turn angle (rad, before capping) at speed `V` over the horizon.
@@ -177,12 +209,12 @@ impl ReachableRegion {
     fn point(&self, speed_m_s: f64, psi: f64) -> DVec2 {
         let rho = speed_m_s * self.horizon_s * self.profile(psi);
         let a = self.heading_rad + psi;
-        self.uav_pos + rho * DVec2::new(a.cos(), a.sin())
+        self.uav_pos + self.drift + rho * DVec2::new(a.cos(), a.sin())
     }
 
     /// Whether `p` is in the region, up to `tol_m` (m) radially and `tol_m / rho` in angle.
     pub fn contains(&self, p: DVec2, tol_m: f64) -> bool {
-        let rel = p - self.uav_pos;
+        let rel = p - self.uav_pos - self.drift;
         let rho = rel.length();
         let t = self.horizon_s;
         let (v_min, v_max) = (self.limits.speed_min_m_s, self.limits.speed_max_m_s);
@@ -223,7 +255,7 @@ impl ReachableRegion {
         let no_area_turn = psi_max <= 0.0;
         for _ in 0..count {
             let p = if self.horizon_s == 0.0 || v_max == 0.0 {
-                self.uav_pos
+                self.uav_pos + self.drift
             } else if no_area_turn {
                 // Radial segment: uniform in length, i.e. in speed.
                 self.point(rng.random_range(v_min..=v_max), 0.0)
@@ -423,6 +455,33 @@ mod tests {
                 .iter()
                 .all(|&p| p == DVec2::new(1.0, 2.0))
         );
+    }
+
+    #[test]
+    fn wind_shifts_the_region() {
+        let calm = ReachableRegion::new(
+            DVec2::new(5.0, 5.0),
+            1.0,
+            limits(8.0, 14.0, 45.0, None),
+            2.0,
+            ReachableModel::ConstantTurnRate,
+        )
+        .unwrap();
+        let wind = DVec2::new(-3.0, 4.0);
+        let windy = calm.with_wind(wind);
+        let mut rng_a = Pcg64::seed_from_u64(8);
+        let mut rng_b = Pcg64::seed_from_u64(8);
+        for (a, b) in calm
+            .sample(500, &mut rng_a)
+            .into_iter()
+            .zip(windy.sample(500, &mut rng_b))
+        {
+            assert_abs_diff_eq!((b - a - 2.0 * wind).length(), 0.0, epsilon = 1e-9);
+            assert!(windy.contains(b, 1e-9));
+            assert!(calm.contains(a, 1e-9));
+        }
+        assert_eq!(windy.uav_pos(), calm.uav_pos());
+        assert_eq!(calm.with_wind(DVec2::NAN), calm);
     }
 
     #[test]
