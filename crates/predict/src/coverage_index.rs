@@ -23,7 +23,10 @@
 //! particles if the particles filled their bounding box (so a dense cloud straddled by the
 //! disc boundary costs few exact tests), but never coarser than the build radius divided by
 //! `cells_per_radius` ([`DEFAULT_CELLS_PER_RADIUS`]), and the grid has at most
-//! `max(4096, 4 N)` cells.
+//! `max(4096, 4 N)` cells. What remains proportional to the particles is the band along
+//! the boundary: the particles within about one pitch of the circle are tested one by one,
+//! so a dense road running along the edge of the field of view is the costly case (any
+//! exact method must look at those particles).
 //!
 //! # Exactness
 //!
@@ -36,7 +39,7 @@
 
 use glam::DVec2;
 
-/// Default grid resolution: cells per field-of-view radius.
+/// Default coarsest grid resolution: at least this many cells per field-of-view radius.
 pub const DEFAULT_CELLS_PER_RADIUS: f64 = 16.0;
 
 /// Target number of particles per cell for the density rule of the grid pitch.
@@ -246,9 +249,10 @@ impl CoverageIndex {
         index
     }
 
-    /// Refills this index (reusing its buffers) with a grid pitch of
-    /// `fov_radius_m / cells_per_radius`; see [`CoverageIndex::build`]. A non-finite or
-    /// non-positive `cells_per_radius` means the default.
+    /// Refills this index (reusing its buffers) with a grid pitch of at most
+    /// `fov_radius_m / cells_per_radius`, finer for dense clouds (see the
+    /// [module docs](self)); see [`CoverageIndex::build`]. A non-finite or non-positive
+    /// `cells_per_radius` means the default.
     pub fn rebuild(
         &mut self,
         positions: &[DVec2],

@@ -239,6 +239,10 @@ impl ParticlePredictor {
     /// (speed noise, equal-probability branching, U-turns, dead-end turn-around, one-way
     /// streets), via [`RoadNetwork::advance`].
     ///
+    /// Drawing (here and at any re-initialisation) snaps each particle with
+    /// [`RoadNetwork::closest_towards`], a search over all edges: `N x edges` work, fine for
+    /// the paper's 100 particles on any map, noticeable for 10^5 particles on a large map.
+    ///
     /// # Errors
     /// As [`ParticlePredictor::free_space`], and [`PredictError::Target`] for invalid road
     /// motion.
