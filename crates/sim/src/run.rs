@@ -45,8 +45,8 @@ fn build_law(cfg: &UavConfig) -> Box<dyn GuidanceLaw> {
     match cfg.law {
         LawKind::Lvfg => Box::new(Lvfg::new(r, dir)),
         LawKind::Tvfg => Box::new(Tvfg::new(r, dir)),
-        // tlvfg-plus is refused at validation until it exists; fly T+LVFG if it gets here.
-        LawKind::TLvfg | LawKind::TLvfgPlus => Box::new(TPlusLvfg::new(r, dir)),
+        LawKind::TLvfg => Box::new(TPlusLvfg::new(r, dir)),
+        LawKind::TLvfgPlus => Box::new(standoff_guidance::TlvfgPlus::new(r, dir)),
     }
 }
 
@@ -57,6 +57,8 @@ struct UavRun<'a> {
     state: standoff_guidance::UavState,
     rng: Pcg64,
     acc: MetricsAcc,
+    /// Guidance modes seen (tlvfg-plus reports its fallbacks, see its summary sentence).
+    modes: standoff_guidance::plus::ModeTally,
     tracker: Option<Tracker>,
 }
 
@@ -124,6 +126,7 @@ pub fn run(scenario: &Scenario) -> RunResult {
             law: build_law(cfg),
             state: cfg.start,
             rng,
+            modes: Default::default(),
             acc: MetricsAcc::new(
                 cfg.standoff_radius_m,
                 scenario.metrics.orbit_tolerance_m,
@@ -182,6 +185,7 @@ pub fn run(scenario: &Scenario) -> RunResult {
                 }
             };
             let in_fov = u.acc.sample(t_s, range_m, cmd.feasible);
+            u.modes.record(cmd.mode);
             if record {
                 row.push(UavSample {
                     pos: u.state.pos,
@@ -273,10 +277,14 @@ impl TargetModel for Parked {
 
 fn finish(
     scenario: &Scenario,
-    warnings: Vec<String>,
+    mut warnings: Vec<String>,
     uavs: &[UavRun<'_>],
     trajectory: Vec<Sample>,
 ) -> RunResult {
+    warnings.extend(
+        uavs.iter()
+            .filter_map(|u| u.modes.sentence(&u.cfg.name, u.cfg.standoff_radius_m)),
+    );
     let sim = &scenario.sim;
     let uav_summaries: Vec<UavSummary> = uavs
         .iter()

@@ -89,12 +89,6 @@ impl Checker<'_> {
             }
             law
         });
-        if law == Some(LawKind::TLvfgPlus) {
-            self.problem(
-                &law_key,
-                "\"tlvfg-plus\" is reserved for the improved law of issue 9, not available yet",
-            );
-        }
         let dir_key = p.key("direction");
         let direction = match u.direction.as_deref() {
             None | Some("ccw") => Some(OrbitDirection::Ccw),
