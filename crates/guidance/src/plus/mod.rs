@@ -58,6 +58,11 @@
 //! is feasible but `v_min <= D <= v_max`, hold `p* = -R d / D` (upwind, on the circle)
 //! with desired relative velocity `(p* - p) / (2 dt)`; on station `a = -d`: heading
 //! into the drift at airspeed `D`. The range is `R` and the target stays in view.
+//! Just below `v_min` the hold is inexact: reachable relative velocities are at least
+//! `v_min - D` fast, so the UAV dances about the station, roughly `(v_min - D) pi / w`
+//! per half-turn; the law holds station when that is less than the adapted orbit's
+//! excess radius (P8), e.g. a 12 m/s target in 13 m/s wind (`D = 9.6` m/s: about 2.4 m
+//! against a 73 m orbit).
 //!
 //! **(P11) Minimum drift** ([`fallback::minimum_drift`]): for `D > v_max` nothing holds
 //! the range; `a = -v_max (p + dt d) / |p + dt d|` minimises the next sample's range.

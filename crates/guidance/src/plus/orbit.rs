@@ -162,7 +162,9 @@ pub struct OrbitPlan {
 ///   requested radius gives [`GuidanceMode::Nominal`]. For a stationary target in calm
 ///   air that is `v_min`, the paper's desired speed for a target slower than the UAV.
 /// - If none does and `|d| >= v_min`: [`GuidanceMode::StationKeeping`] (an upwind station
-///   on the circle can be held with airspeed `|d|`).
+///   on the circle can be held with airspeed `|d|`). Also when `|d| < v_min` but the
+///   hold's excursion `(v_min - |d|) pi / w_lim(v_min)` (eq. P10: relative speed at least
+///   `v_min - |d|` over a half-turn) is smaller than the adapted orbit's excess radius.
 /// - Else [`GuidanceMode::RadiusAdapted`] with the smallest feasible radius over the
 ///   schedules tried (if none is finite: [`GuidanceMode::MinimumDrift`]).
 ///
@@ -214,6 +216,15 @@ pub fn plan_orbit(
         }
     }
     if dd >= lo {
+        return no_orbit(GuidanceMode::StationKeeping);
+    }
+    // Below v_min the hold cannot be exact: the relative speed is at least v_min - D, and
+    // each turn-around (half a turn, pi / w) carries the UAV about (v_min - D) pi / w off
+    // station. Hold station when that is less than the adapted orbit's excess radius.
+    let w_lo = limits.turn_rate_limit_rad_s(lo);
+    let hold_excursion = (lo - dd) * std::f64::consts::PI / w_lo;
+    let adapted_excess = best.map_or(f64::INFINITY, |(r, _)| r - radius);
+    if hold_excursion.is_finite() && hold_excursion < adapted_excess {
         return no_orbit(GuidanceMode::StationKeeping);
     }
     match best {

@@ -226,3 +226,26 @@ fn wind_above_max_speed_drifts_at_the_physical_minimum() {
         }
     }
 }
+
+/// Fig. 13's 12 m/s target in 13 m/s wind: drift 9.6 m/s, just below v_min = 10 m/s. No
+/// forward orbit fits the 50 m field of view (P9: about 73 m), and the hold cannot be
+/// exact: the relative speed is at least v_min - D = 0.4 m/s. The law holds station and
+/// stays within the (P10) excursion estimate `(v_min - D) pi / w` of the circle.
+#[test]
+fn drift_just_below_min_speed_holds_station_within_the_excursion_estimate() {
+    let tv = DVec2::new(12.0, 0.0);
+    let w = wind(13.0, -45.0);
+    let drift = (w - tv).length();
+    assert!(drift < 10.0 && forward_orbit_radius_bound_m(drift, &band_limits()) > 50.0);
+    let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    let run = fly(&plus, band_limits(), fig13_start(), tv, w, 300.0);
+    assert!(run.modes.iter().all(|m| *m == GuidanceMode::StationKeeping));
+    let i = run.orbit_index(30.0, 2.0).expect("station reached");
+    assert_eq!(run.fov_fraction_from(i, 50.0), 1.0);
+    let excursion = (10.0 - drift) * std::f64::consts::PI / 30f64.to_radians();
+    assert!(
+        run.rms_second_half(30.0) <= excursion,
+        "{} > {excursion}",
+        run.rms_second_half(30.0)
+    );
+}
