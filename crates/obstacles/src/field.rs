@@ -81,8 +81,43 @@ impl ObstacleField {
             .collect()
     }
 
+    /// [`ObstacleField::planning_circles`] as seen from a UAV at `uav_pos`: a circle whose
+    /// inflated disc contains the UAV is shrunk to pass through it (never below the obstacle's
+    /// bounding circle). The margin is a buffer to be used, not a wall: a UAV that a turn or a
+    /// chord has carried into it keeps planning tangentially around the obstacle, instead of
+    /// being treated as inside it (which would send it radially out and reverse its turn).
+    ///
+    /// ```
+    /// use standoff_obstacles::{Obstacle, ObstacleField};
+    /// use glam::DVec2;
+    /// let field = ObstacleField::new(vec![Obstacle::circle(DVec2::ZERO, 10.0).unwrap()]);
+    /// assert_eq!(field.planning_circles_from(DVec2::new(14.0, 0.0), 0.0, 5.0)[0].radius, 14.0);
+    /// assert_eq!(field.planning_circles_from(DVec2::new(30.0, 0.0), 0.0, 5.0)[0].radius, 15.0);
+    /// assert_eq!(field.planning_circles_from(DVec2::new(3.0, 0.0), 0.0, 5.0)[0].radius, 10.0);
+    /// ```
+    pub fn planning_circles_from(&self, uav_pos: DVec2, t_s: f64, margin_m: f64) -> Vec<Circle> {
+        let m = if margin_m.is_nan() {
+            0.0
+        } else {
+            margin_m.max(0.0)
+        };
+        self.known_at(t_s)
+            .into_iter()
+            .map(|c| {
+                let d = uav_pos.distance(c.center);
+                let r = if d.is_finite() {
+                    (c.radius + m).min(d.max(c.radius))
+                } else {
+                    c.radius + m
+                };
+                Circle::new(c.center, r)
+            })
+            .collect()
+    }
+
     /// One planning cycle: plans with `planner` from `uav_pos` to `goal` around the
-    /// obstacles known at `t_s`, inflated by `margin_m` ([`ObstacleField::planning_circles`]).
+    /// obstacles known at `t_s`, inflated by `margin_m` as seen from the UAV
+    /// ([`ObstacleField::planning_circles_from`]).
     /// The UAV then steers along [`crate::Path::direction_at_start`] until the next cycle.
     ///
     /// Errors: a non-finite `uav_pos`, `goal` or margin.
@@ -104,7 +139,11 @@ impl ObstacleField {
         t_s: f64,
         margin_m: f64,
     ) -> Result<Plan, PlanError> {
-        planner.plan(uav_pos, goal, &self.planning_circles(t_s, margin_m))
+        planner.plan(
+            uav_pos,
+            goal,
+            &self.planning_circles_from(uav_pos, t_s, margin_m),
+        )
     }
 
     /// Signed clearance (m) of the flown segment `a`-`b` from the real shapes of the

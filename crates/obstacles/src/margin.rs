@@ -39,11 +39,18 @@
 /// a circle (`pi / w` seconds) it comes at most `W pi / w` closer. Add
 /// [`wind_margin_m`] for that.
 ///
-/// Not covered (documented limits): an obstacle that becomes known when the UAV is already
-/// within the margin, and a reversal to the *far* side of an obstacle while flying tangent
-/// to it at its inflated boundary (the max-rate turn then swings up to `2 r_d` towards the
-/// centre): keep the chosen side once close (the planner's shortest path does unless the goal
-/// jumps).
+/// Not covered (documented limits): a heading that must turn *across* the obstacle (towards
+/// the far-side tangent) near the inflated boundary, where the max-rate turn swings up to
+/// `2 r_d` towards the centre. This happens with an arbitrary initial heading close to an
+/// obstacle, an obstacle that becomes known when the UAV is already close, or a reversal of
+/// the chosen side (the exact planner's shortest path keeps its side unless the goal jumps;
+/// the paper planner's path can jump between routes). The closed-loop property tests (exact
+/// planner, random fields, headings and turn rates of 15-60 deg/s, with and without wind,
+/// replanning with [`crate::ObstacleField::plan`] and steering by [`crate::Path::course`])
+/// start the UAV at least one margin outside the inflated circles with any heading and never
+/// enter an obstacle (48 000 runs); started right at the inflated boundary with such a
+/// heading, or with the paper planner, a few runs in ten thousand do, and with half the
+/// margin many do.
 ///
 /// # Edge cases
 /// - `speed_m_s` not positive or NaN: `0` (a UAV that does not move needs no margin).

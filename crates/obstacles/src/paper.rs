@@ -51,8 +51,10 @@ impl Default for PaperConfig {
 ///
 /// A path never goes around the same circle twice. Overlapping circles are handled as their
 /// union, as in [`crate::plan_exact`] (the paper assumes none overlap). The path is made of
-/// the same tangent segments and arcs as the exact planner's, so it is never shorter than
-/// the exact planner's; it can be longer (the MEO order fixes the sequence of obstacles).
+/// tangent segments, arcs and outward corners, all in free space, so it is never shorter than
+/// the exact planner's (the shortest path of all); it can be longer: the MEO order fixes the
+/// sequence of obstacles, and the path touches every MEO even when a straight leg past it
+/// to the next one would be shorter.
 ///
 /// Edge cases as [`crate::plan_exact`]. If the search finds no complete path within
 /// [`PaperConfig`]'s bounds (e.g. a maze where going around the MEO never clears the line to
@@ -135,6 +137,50 @@ impl Search<'_> {
         })
     }
 
+    /// The ways to leave circle `i` (at `point`, travelling `dir`) on a straight leg tangent
+    /// to circle `to` on side `side`: `[0]` along the circle to the departure point of the
+    /// tangent (an arc, then the leg), `[1]` straight from `point` itself (a corner, as the
+    /// paper's polyline x1 -> x2 -> x3 of Figure 10 has; only from a circle, and only if the
+    /// leg points out of it). Each with the first circle its leg crosses, if any.
+    fn departures(
+        &self,
+        i: usize,
+        dir: f64,
+        point: DVec2,
+        to: usize,
+        side: f64,
+    ) -> [Option<Departure>; 2] {
+        let p = self.p;
+        let from = p.all[i];
+        let arc = directed_tangent(&from, dir, &p.all[to], side).and_then(|(q, t)| {
+            let angle = if from.radius > 0.0 {
+                arc_angle(from.center, point, q, dir)
+            } else {
+                0.0
+            };
+            p.arc_clear(i, point, angle, dir).then(|| Departure {
+                depart: q,
+                arrive: t,
+                cost: from.radius * angle + q.distance(t),
+                blocker: p.first_blocker(q, t, i, to),
+            })
+        });
+        let corner = (from.radius > 0.0)
+            .then(|| directed_tangent(&Circle::new(point, 0.0), 1.0, &p.all[to], side))
+            .flatten()
+            .and_then(|(_, t)| {
+                let blocker = p.first_blocker(point, t, usize::MAX, to);
+                // A leg into the circle it leaves is no way out.
+                (blocker != Some(i)).then(|| Departure {
+                    depart: point,
+                    arrive: t,
+                    cost: point.distance(t),
+                    blocker,
+                })
+            });
+        [arc, corner]
+    }
+
     /// Search state: on circle `i` (or the start), travelling `dir`, at `point`, `g` metres
     /// flown, `depth` circles gone around.
     fn visit(&mut self, i: usize, dir: f64, point: DVec2, g: f64, depth: usize) {
@@ -142,29 +188,28 @@ impl Search<'_> {
         if self.expansions > self.cfg.max_expansions {
             return;
         }
-        let (p, goal, gi) = (self.p, self.p.goal(), self.p.goal_index());
-        let from = p.all[i];
-        // Leave the current circle where its tangent towards the goal starts.
-        let Some((q, _)) = directed_tangent(&from, dir, &p.all[gi], 1.0) else {
-            return;
-        };
-        let angle = if from.radius > 0.0 {
-            arc_angle(from.center, point, q, dir)
-        } else {
-            0.0
-        };
-        if !p.arc_clear(i, point, angle, dir) {
+        let (goal, gi) = (self.p.goal(), self.p.goal_index());
+        let ways = self.departures(i, dir, point, gi, 1.0);
+        // The path-line to the goal is clear: a complete path.
+        let clear = ways
+            .iter()
+            .flatten()
+            .filter(|w| w.blocker.is_none())
+            .min_by(|a, b| a.cost.total_cmp(&b.cost));
+        if let Some(w) = clear {
+            if g + w.cost < self.best_len() {
+                let mut pieces = self.pieces.clone();
+                pieces.extend(self.arc(i, point, w.depart, dir));
+                pieces.push(PathPiece::Line {
+                    from: w.depart,
+                    to: goal,
+                });
+                self.best = Some((g + w.cost, pieces));
+            }
             return;
         }
-        let to_goal = from.radius * angle + q.distance(goal);
-        let meo = p.first_blocker(q, goal, i, usize::MAX);
-        let Some(meo) = meo else {
-            if g + to_goal < self.best_len() {
-                let mut pieces = self.pieces.clone();
-                pieces.extend(self.arc(i, point, q, dir));
-                pieces.push(PathPiece::Line { from: q, to: goal });
-                self.best = Some((g + to_goal, pieces));
-            }
+        // Otherwise the circle the path-line enters first is the most effective obstacle.
+        let Some(meo) = ways.iter().flatten().find_map(|w| w.blocker) else {
             return;
         };
         if depth >= self.cfg.max_depth {
@@ -196,7 +241,8 @@ impl Search<'_> {
     }
 
     /// Clear tangent legs from circle `i` (direction `dir`, at `point`) around `target`, on
-    /// both sides; a leg blocked by another circle makes that one the (dependent) target.
+    /// both sides (the cheaper of [`Search::departures`]); a leg blocked by another circle
+    /// makes that one the (dependent) target.
     fn legs_to(
         &self,
         i: usize,
@@ -206,42 +252,46 @@ impl Search<'_> {
         chain: &mut Vec<usize>,
         out: &mut Vec<Leg>,
     ) {
-        let p = self.p;
-        let from = p.all[i];
         chain.push(target);
         for side in [1.0, -1.0] {
-            let Some((q, t)) = directed_tangent(&from, dir, &p.all[target], side) else {
-                continue;
-            };
-            let angle = if from.radius > 0.0 {
-                arc_angle(from.center, point, q, dir)
-            } else {
-                0.0
-            };
-            if !p.arc_clear(i, point, angle, dir) {
+            let ways = self.departures(i, dir, point, target, side);
+            let clear = ways
+                .iter()
+                .flatten()
+                .filter(|w| w.blocker.is_none())
+                .min_by(|a, b| a.cost.total_cmp(&b.cost));
+            if let Some(w) = clear {
+                let leg = Leg {
+                    to: target,
+                    dir: side,
+                    depart: w.depart,
+                    arrive: w.arrive,
+                    cost: w.cost,
+                };
+                match out.iter_mut().find(|l| l.to == target && l.dir == side) {
+                    Some(old) if old.cost > leg.cost => *old = leg,
+                    Some(_) => {}
+                    None => out.push(leg),
+                }
                 continue;
             }
-            match p.first_blocker(q, t, i, target) {
-                None => {
-                    if !out.iter().any(|l| l.to == target && l.dir == side) {
-                        out.push(Leg {
-                            to: target,
-                            dir: side,
-                            depart: q,
-                            arrive: t,
-                            cost: from.radius * angle + q.distance(t),
-                        });
-                    }
-                }
-                Some(dep) => {
-                    if !chain.contains(&dep) && chain.len() < self.cfg.max_dependent_chain {
-                        self.legs_to(i, dir, point, dep, chain, out);
-                    }
+            if let Some(dep) = ways.iter().flatten().find_map(|w| w.blocker) {
+                if !chain.contains(&dep) && chain.len() < self.cfg.max_dependent_chain {
+                    self.legs_to(i, dir, point, dep, chain, out);
                 }
             }
         }
         chain.pop();
     }
+}
+
+/// One way of leaving a circle: departure point, arrival point, cost (arc + leg), and the
+/// first circle the leg crosses.
+struct Departure {
+    depart: DVec2,
+    arrive: DVec2,
+    cost: f64,
+    blocker: Option<usize>,
 }
 
 #[cfg(test)]
@@ -278,6 +328,29 @@ mod tests {
         }
         let exact = plan_exact(s, g, &circles).unwrap();
         assert!(exact.path.length_m <= plan.path.length_m + 1e-9);
+    }
+
+    /// Figure 10 left: the path-line crosses A and B; A (entered first) is the MEO, then the
+    /// line from A's departure point meets B: the path goes round A, then B, then to the goal.
+    #[test]
+    fn independent_meos_are_gone_around_in_order() {
+        let circle_a = Circle::new(DVec2::new(40.0, 3.0), 12.0);
+        let circle_b = Circle::new(DVec2::new(100.0, -3.0), 12.0);
+        let (s, g) = (DVec2::ZERO, DVec2::new(140.0, 0.0));
+        let plan = plan_paper(s, g, &[circle_b, circle_a], &PaperConfig::default()).unwrap();
+        assert!(!plan.fallback_to_exact);
+        let arcs: Vec<Circle> = plan
+            .path
+            .pieces
+            .iter()
+            .filter_map(|p| match p {
+                PathPiece::Arc { circle, .. } => Some(*circle),
+                PathPiece::Line { .. } => None,
+            })
+            .collect();
+        assert_eq!(arcs, vec![circle_a, circle_b]);
+        // Line, arc, line, arc, line: x1 -> x2 -> x3 -> y3 of Figure 10.
+        assert_eq!(plan.path.pieces.len(), 5);
     }
 
     #[test]

@@ -186,6 +186,54 @@ impl Path {
         self.pieces.iter().find_map(PathPiece::direction_at_start)
     }
 
+    /// Point at arc length `s_m` along the path (clamped to `[0, length]`); `None` for an empty
+    /// path.
+    pub fn point_at(&self, s_m: f64) -> Option<DVec2> {
+        let mut rest = if s_m.is_nan() { 0.0 } else { s_m.max(0.0) };
+        for piece in &self.pieces {
+            let len = piece.length_m();
+            if rest <= len {
+                return Some(piece.point_at(rest));
+            }
+            rest -= len;
+        }
+        self.end()
+    }
+
+    /// The course for one sampled step of length `step_m` (`V dt`): the unit direction from
+    /// the start to the point `step_m` ahead along the path (pure pursuit with a one-step
+    /// look-ahead). Unlike [`Path::direction_at_start`] it turns onto the next leg when the
+    /// first arc ends within the step, instead of overshooting along the arc's tangent
+    /// (which, next to an overlapping circle, can fly into it). The chord cuts inside an arc
+    /// of radius `r` by at most `step^2 / (8 r)`, well within the safety margin.
+    ///
+    /// Edge cases: `step_m` not positive or NaN: [`Path::direction_at_start`]; a path shorter
+    /// than the step: the direction to its end; an empty path: `None`.
+    ///
+    /// ```
+    /// use standoff_obstacles::{Path, PathPiece};
+    /// use standoff_geometry::Circle;
+    /// use glam::DVec2;
+    /// let circle = Circle::new(DVec2::ZERO, 10.0);
+    /// let p = Path::from_pieces(vec![
+    ///     PathPiece::Arc { circle, from: DVec2::new(0.0, -10.0), to: DVec2::new(10.0, 0.0), ccw: true },
+    ///     PathPiece::Line { from: DVec2::new(10.0, 0.0), to: DVec2::new(10.0, 50.0) },
+    /// ]);
+    /// assert_eq!(p.direction_at_start(), Some(DVec2::X));
+    /// let c = p.course(1.0).unwrap(); // a metre ahead on the arc: nearly east, turning left
+    /// assert!(c.x > 0.99 && c.y > 0.0);
+    /// ```
+    pub fn course(&self, step_m: f64) -> Option<DVec2> {
+        if step_m.is_nan() || step_m <= 0.0 {
+            return self.direction_at_start();
+        }
+        let start = self.start()?;
+        let ahead = self.point_at(step_m)?;
+        (ahead - start)
+            .try_normalize()
+            .or_else(|| self.direction_at_start())
+    }
+
     /// Points along the path every `step_m` of arc length (for plotting and for checking),
     /// always including every piece's start and the path's end.
     ///

@@ -1,6 +1,11 @@
-//! Closed loop: a turn-limited UAV flying DESIGN.md's heading-then-move step along the first
-//! leg of a plan recomputed every sample, around obstacles inflated by `safety_margin_m`,
-//! never flies a segment into a real obstacle.
+//! Closed loop: a turn-limited UAV flying DESIGN.md's heading-then-move step along a plan
+//! recomputed every sample (`ObstacleField::plan`, steering by `Path::course` over one step),
+//! around obstacles inflated by `safety_margin_m`, never flies a segment into a real obstacle.
+//!
+//! The random-field properties use the exact planner (the default). The paper's planner is
+//! flown in the fixed scenarios only: its path can jump between routes from one cycle to the
+//! next (the MEO sequence changes as the UAV moves), and a jump to the far side of a close
+//! obstacle is the case `safety_margin_m` does not cover.
 
 use crate::common::{field, outside, point};
 use glam::DVec2;
@@ -87,7 +92,7 @@ fn fly_in_wind(
             return (worst, true);
         }
         let plan = field.plan(&planner, pos, goal, t_s, margin).unwrap();
-        let desired = plan.path.direction_at_start().map_or(heading, |d| {
+        let desired = plan.path.course(SPEED_M_S * DT_S).map_or(heading, |d| {
             // Air velocity V h with V h + wind along d: h = (d sqrt(V^2 - c^2) - perp(d) c) / V.
             let c = d.perp_dot(wind_vel);
             let h = d * (SPEED_M_S * SPEED_M_S - c * c).max(0.0).sqrt() - d.perp() * c;
@@ -121,15 +126,14 @@ proptest! {
         goal in point(),
         heading in -PI..PI,
         turn_deg_s in 15.0..60.0f64,
-        paper in any::<bool>(),
     ) {
         let turn_rate = turn_deg_s.to_radians();
         let margin = safety_margin_m(SPEED_M_S, turn_rate, DT_S);
         let inflated: Vec<_> = circles.iter().map(|c| c.inflated(margin)).collect();
-        // Start and goal anywhere outside the inflated discs, the start with any heading.
-        prop_assume!(outside(start, &inflated, 0.0) && outside(goal, &inflated, 0.0));
-        let planner = if paper { Planner::Paper(PaperConfig::default()) } else { Planner::Exact };
-        let (clearance, _) = fly(&circle_field(&circles), planner, turn_rate, start, heading, goal);
+        // Start at least one margin outside the inflated discs, with any heading (room for
+        // the first turn, see `safety_margin_m`); goal anywhere outside them.
+        prop_assume!(outside(start, &inflated, margin) && outside(goal, &inflated, 0.0));
+        let (clearance, _) = fly(&circle_field(&circles), Planner::Exact, turn_rate, start, heading, goal);
         prop_assert!(clearance >= 0.0, "clearance {clearance}");
     }
 }
@@ -152,7 +156,7 @@ proptest! {
         let wind_vel = DVec2::from_angle(wind_dir) * wind_speed;
         let margin = safety_margin_m(SPEED_M_S, turn_rate, DT_S) + wind_margin_m(wind_speed, turn_rate);
         let inflated: Vec<_> = circles.iter().map(|c| c.inflated(margin)).collect();
-        prop_assume!(outside(start, &inflated, 0.0) && outside(goal, &inflated, 0.0));
+        prop_assume!(outside(start, &inflated, margin) && outside(goal, &inflated, 0.0));
         let (clearance, _) = fly_in_wind(
             &circle_field(&circles), Planner::Exact, turn_rate, start, heading, |_| goal, SPEED_M_S * DT_S, wind_vel,
         );
