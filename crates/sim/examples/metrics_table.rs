@@ -16,9 +16,9 @@ fn main() -> ExitCode {
         return ExitCode::from(2);
     }
     println!(
-        "| scenario | uav | law | standoff_rms_m | asb_m | fov_fraction | time_to_orbit_s | efficiency | estimation_rms_m | flags |"
+        "| scenario | uav | law | standoff_rms_m | asb_m | fov_fraction | time_to_orbit_s | efficiency | estimation_rms_m | min_obstacle_clearance_m | flags |"
     );
-    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     let mut code = ExitCode::SUCCESS;
     for path in &paths {
         let scenario = match standoff_sim::load_scenario(Path::new(path)) {
@@ -34,7 +34,7 @@ fn main() -> ExitCode {
             let m = &u.metrics;
             let flags: Vec<&str> = u.flags.iter().map(|f| f.name()).collect();
             println!(
-                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 result.summary.name,
                 u.name,
                 u.law,
@@ -44,6 +44,7 @@ fn main() -> ExitCode {
                 cell(m.time_to_orbit_s),
                 cell(m.efficiency),
                 cell(m.estimation_rms_m),
+                cell(m.min_obstacle_clearance_m),
                 flags.join(" ")
             );
         }

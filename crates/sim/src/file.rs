@@ -31,6 +31,8 @@ pub(crate) struct ScenarioFile {
     pub predictor: Option<PredictorFile>,
     /// `[[obstacles]]`: no-fly zones.
     pub obstacles: Option<Vec<ObstacleFile>>,
+    /// `[avoidance]`: obstacle planner and safety margin.
+    pub avoidance: Option<AvoidanceFile>,
     /// `[sweep]`: Monte Carlo campaign grid, read by `standoff sweep`, ignored by `run`.
     pub sweep: Option<toml::Table>,
 }
@@ -119,9 +121,7 @@ pub(crate) struct PredictorFile {
     pub reachable_model: Option<String>,
 }
 
-/// One `[[obstacles]]` entry.
-// Parsed so that the schema is fixed; validation refuses it until obstacles are wired in.
-#[allow(dead_code)]
+/// One `[[obstacles]]` entry: one flat table; which keys apply depends on `shape`.
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct ObstacleFile {
@@ -131,5 +131,15 @@ pub(crate) struct ObstacleFile {
     pub vertices_m: Option<Vec<PointFile>>,
     pub half_extents_m: Option<PointFile>,
     pub rotation_deg: Option<f64>,
+    pub from_m: Option<PointFile>,
+    pub to_m: Option<PointFile>,
     pub appears_at_s: Option<f64>,
+}
+
+/// `[avoidance]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct AvoidanceFile {
+    pub planner: Option<String>,
+    pub safety_margin_m: Option<f64>,
 }

@@ -11,13 +11,14 @@
 //! | What | Where |
 //! | --- | --- |
 //! | Read and validate a scenario file; every problem with key and line | [`load_scenario`], [`parse_scenario`], [`ScenarioError`], [`Problem`] |
-//! | The validated scenario | [`Scenario`], [`UavConfig`], [`TargetSpec`], [`SimSettings`], [`MetricsSettings`], [`PredictorSettings`], [`ParticleMotion`], [`LawKind`], [`Flag`] |
+//! | The validated scenario | [`Scenario`], [`UavConfig`], [`TargetSpec`], [`SimSettings`], [`MetricsSettings`], [`PredictorSettings`], [`ParticleMotion`], [`ObstacleSettings`], [`LawKind`], [`Flag`] |
 //! | The time loop of DESIGN.md (sensor, predictor, planning, guidance, turn-limited step) | [`run`] |
+//! | Obstacle avoidance: when the UAV follows a planned path | [`run`] (module docs of the loop), `docs/scenario-format.md` |
 //! | Particle tracking: where the UAV steers with a predictor | [`run`] (module docs of the loop), `docs/scenario-format.md` |
 //! | Metrics per UAV, as defined in `docs/scenario-format.md` | [`Metrics`] |
 //! | Summary and its JSON | [`Summary`], [`UavSummary`], [`summary_json`] |
 //! | Trajectory and its CSV | [`Sample`], [`UavSample`], [`TrackSample`], [`trajectory_csv`] |
-//! | Plot data for the CLI's SVG | [`PlotData`], [`UavPath`] |
+//! | Plot data for the CLI's SVG | [`PlotData`], [`UavPath`], [`ObstacleOutline`] |
 //! | Atomic output files | [`write_outputs_atomic`] |
 //! | Resource limits | [`limits`] |
 //! | Monte Carlo sweeps: `[sweep]` grid x seeds, shards, merge, `runs.csv` / `stats.csv` | [`sweep`] |
@@ -70,6 +71,7 @@
 //! # Ok::<(), standoff_sim::ScenarioError>(())
 //! ```
 
+mod avoid;
 mod error;
 mod file;
 pub mod limits;
@@ -89,7 +91,7 @@ mod validate;
 pub use error::{Problem, ScenarioError};
 pub use metrics::Metrics;
 pub use output::write_outputs_atomic;
-pub use plot::{PlotData, UavPath};
+pub use plot::{ObstacleOutline, PlotData, UavPath};
 pub use run::run;
 pub use scenario::{Flag, LawKind, MetricsSettings, Scenario, SimSettings, TargetSpec, UavConfig};
 pub use summary::{Summary, UavSummary, summary_json};

@@ -16,7 +16,9 @@
 //!   detection probability does not enter).
 //! - `fov_fraction_after_orbit`: the same over the samples from the orbit sample on; null
 //!   when the orbit is not reached.
-//! - `min_obstacle_clearance_m`: null (no obstacles in this build).
+//! - `min_obstacle_clearance_m`: with obstacles, the smallest signed distance from a flown
+//!   segment (sample `k` to `k + 1`) to the real shape of an obstacle known at `t_k`
+//!   (negative inside); null without obstacles or when none was known during the flight.
 //! - `distance_flown_m`: ground distance flown over the whole run.
 //! - `infeasible_fraction`: share of samples whose guidance command was marked infeasible
 //!   (the wind triangle could not hold the field direction).
@@ -89,6 +91,7 @@ pub(crate) struct MetricsAcc {
     estimates: u64,
     estimate_sq_sum: f64,
     searching: u64,
+    clearance_min_m: Option<f64>,
 }
 
 impl MetricsAcc {
@@ -119,6 +122,7 @@ impl MetricsAcc {
             estimates: 0,
             estimate_sq_sum: 0.0,
             searching: 0,
+            clearance_min_m: None,
         }
     }
 
@@ -156,6 +160,15 @@ impl MetricsAcc {
         self.searching += u64::from(searching);
     }
 
+    /// Records the signed clearance of one flown segment (ignored when not finite: no
+    /// obstacle known).
+    pub(crate) fn clearance(&mut self, clearance_m: f64) {
+        if clearance_m.is_finite() {
+            let m = self.clearance_min_m.get_or_insert(clearance_m);
+            *m = m.min(clearance_m);
+        }
+    }
+
     /// Adds one straight move of `length_m` to the flown distance.
     pub(crate) fn moved(&mut self, length_m: f64) {
         if length_m.is_finite() {
@@ -185,7 +198,7 @@ impl MetricsAcc {
             fov_fraction_after_orbit: self
                 .orbit
                 .and_then(|_| share(self.after_orbit_fov, self.after_orbit_n)),
-            min_obstacle_clearance_m: None,
+            min_obstacle_clearance_m: self.clearance_min_m,
             distance_flown_m: finite((self.samples > 0).then_some(self.flown_m)),
             infeasible_fraction: share(self.infeasible, self.samples),
             final_range_m: finite((self.samples > 0).then_some(self.final_range_m)),

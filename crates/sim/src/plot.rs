@@ -21,6 +21,18 @@ pub struct UavPath {
     pub estimate_points: Vec<DVec2>,
 }
 
+/// One obstacle as drawn.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct ObstacleOutline {
+    /// Boundary of the real shape, counter-clockwise (m).
+    pub outline: Vec<DVec2>,
+    /// The bounding circle the planners use (before inflation).
+    pub bounding_circle: Circle,
+    /// When the obstacle becomes known (s).
+    pub appears_at_s: f64,
+}
+
 /// Everything the trajectory plot shows, in world metres (east = x, north = y).
 #[derive(Debug, Clone, PartialEq, Default)]
 #[non_exhaustive]
@@ -33,11 +45,14 @@ pub struct PlotData {
     pub target_path: Vec<DVec2>,
     /// Road segments of a road target's map (empty otherwise).
     pub roads: Vec<(DVec2, DVec2)>,
+    /// The obstacles (empty without `[[obstacles]]`).
+    pub obstacles: Vec<ObstacleOutline>,
 }
 
 impl PlotData {
-    /// Smallest axis-aligned box `(min, max)` holding every path point and circle; `None`
-    /// when there is nothing to show. Roads are left out (a city map would dwarf the paths).
+    /// Smallest axis-aligned box `(min, max)` holding every path point, circle and obstacle;
+    /// `None` when there is nothing to show. Roads are left out (a city map would dwarf the
+    /// paths).
     pub fn bounds(&self) -> Option<(DVec2, DVec2)> {
         let mut lo = DVec2::splat(f64::INFINITY);
         let mut hi = DVec2::splat(f64::NEG_INFINITY);
@@ -55,6 +70,9 @@ impl PlotData {
             let c = u.standoff_circle;
             add(c.center - DVec2::splat(c.radius));
             add(c.center + DVec2::splat(c.radius));
+        }
+        for o in &self.obstacles {
+            o.outline.iter().for_each(|p| add(*p));
         }
         (lo.x <= hi.x && lo.y <= hi.y).then_some((lo, hi))
     }

@@ -31,8 +31,9 @@ use standoff_guidance::{
 use standoff_targets::{TargetModel, TargetState};
 
 use crate::RunResult;
+use crate::avoid::{Aim, Avoider};
 use crate::metrics::MetricsAcc;
-use crate::plot::{PlotData, UavPath};
+use crate::plot::{ObstacleOutline, PlotData, UavPath};
 use crate::scenario::{LawKind, Scenario, UavConfig};
 use crate::summary::{Summary, UavSummary};
 use crate::targets::build_target;
@@ -60,6 +61,7 @@ struct UavRun<'a> {
     /// Guidance modes seen (tlvfg-plus reports its fallbacks, see its summary sentence).
     modes: standoff_guidance::plus::ModeTally,
     tracker: Option<Tracker>,
+    avoider: Option<Avoider>,
 }
 
 /// Runs `scenario` to the end and returns its summary, trajectory and plot data.
@@ -134,6 +136,10 @@ pub fn run(scenario: &Scenario) -> RunResult {
                 cfg.fov_radius_m,
             ),
             tracker,
+            avoider: scenario.obstacles.as_ref().map(|o| {
+                let cycle_s = sim.planning_every_steps as f64 * dt_s;
+                Avoider::new(o.margin_for(cfg, dt_s), cfg.limits.speed_max_m_s * cycle_s)
+            }),
         });
     }
     let every = sim.record_every_steps.max(1);
@@ -147,21 +153,16 @@ pub fn run(scenario: &Scenario) -> RunResult {
         let plan_now = k % sim.planning_every_steps.max(1) == 0;
         for u in &mut uavs {
             let range_m = (u.state.pos - truth.pos).length();
-            let (cmd, detected, reference_pos, track) = match u.tracker.as_mut() {
+            let (steer, detected, track) = match u.tracker.as_mut() {
                 None => {
-                    let input = GuidanceInput {
-                        rel_pos: u.state.pos - truth.pos,
-                        target_vel: truth.vel,
-                        wind_vel,
-                        uav: u.state,
-                        limits: u.cfg.limits,
-                        dt_s,
-                    };
-                    let cmd: GuidanceCommand = u.law.command(&input);
                     let pd = u.cfg.detection_probability;
                     let in_fov = range_m <= u.cfg.fov_radius_m;
                     let detected = in_fov && (pd >= 1.0 || u.rng.random::<f64>() < pd);
-                    (cmd, detected, truth.pos, None)
+                    let steer = Steer::Orbit {
+                        pos: truth.pos,
+                        vel: truth.vel,
+                    };
+                    (steer, detected, None)
                 }
                 Some(tracker) => {
                     let detected = tracker.look(k, dt_s, u.state.pos, truth.pos, &mut u.rng);
@@ -169,8 +170,6 @@ pub fn run(scenario: &Scenario) -> RunResult {
                         tracker.plan(&u.state, &u.cfg.limits, &mut u.rng);
                     }
                     let steer = tracker.steer(u.state.pos);
-                    let (cmd, reference_pos) =
-                        steered_command(u.law.as_ref(), steer, u.cfg, u.state, wind_vel, dt_s);
                     let est = tracker.estimate();
                     let searching = matches!(steer, Steer::FlyTo(_));
                     u.acc.tracked((est.mean - truth.pos).length(), searching);
@@ -181,8 +180,24 @@ pub fn run(scenario: &Scenario) -> RunResult {
                         destination: tracker.destination(),
                         searching,
                     };
-                    (cmd, detected, reference_pos, Some(track))
+                    (steer, detected, Some(track))
                 }
+            };
+            let mut avoiding = false;
+            let (cmd, reference_pos) = match (u.avoider.as_mut(), scenario.obstacles.as_ref()) {
+                (Some(av), Some(obstacles)) => {
+                    if plan_now {
+                        av.replan(obstacles, t_s, u.state.pos, aim(steer, u.cfg));
+                    }
+                    match (av.course(u.state.pos), av.goal()) {
+                        (Some(dir), Some(goal)) => {
+                            avoiding = true;
+                            (follow_ground(dir, u.cfg, u.state, wind_vel, dt_s), goal)
+                        }
+                        _ => steered_command(u.law.as_ref(), steer, u.cfg, u.state, wind_vel, dt_s),
+                    }
+                }
+                _ => steered_command(u.law.as_ref(), steer, u.cfg, u.state, wind_vel, dt_s),
             };
             let in_fov = u.acc.sample(t_s, range_m, cmd.feasible);
             u.modes.record(cmd.mode);
@@ -199,12 +214,20 @@ pub fn run(scenario: &Scenario) -> RunResult {
                     feasible: cmd.feasible,
                     reference_pos,
                     track,
+                    avoiding,
                 });
             }
             if k < sim.steps {
                 let before = u.state.pos;
                 u.state.step(&cmd, &u.cfg.limits, wind_vel, dt_s);
                 u.acc.moved((u.state.pos - before).length());
+                if let Some(obstacles) = scenario.obstacles.as_ref() {
+                    // Against the obstacles known when the segment starts.
+                    let c = obstacles
+                        .field
+                        .segment_clearance_m(before, u.state.pos, t_s);
+                    u.acc.clearance(c);
+                }
             }
         }
         if record {
@@ -258,6 +281,38 @@ fn steered_command(
             (follow_course(dest - uav.pos, &input), dest)
         }
     }
+}
+
+/// The avoidance aim of a steering decision.
+fn aim(steer: Steer, cfg: &UavConfig) -> Aim {
+    match steer {
+        Steer::Orbit { pos, .. } => Aim::Orbit {
+            center: pos,
+            radius_m: cfg.standoff_radius_m,
+            direction: cfg.direction,
+        },
+        Steer::FlyTo(p) => Aim::Point(p),
+    }
+}
+
+/// The command that flies the ground direction `dir` (a planned path) at the nominal speed.
+fn follow_ground(
+    dir: DVec2,
+    cfg: &UavConfig,
+    mut uav: standoff_guidance::UavState,
+    wind_vel: DVec2,
+    dt_s: f64,
+) -> GuidanceCommand {
+    uav.speed_m_s = cfg.start.speed_m_s;
+    let input = GuidanceInput {
+        rel_pos: DVec2::ZERO,
+        target_vel: DVec2::ZERO,
+        wind_vel,
+        uav,
+        limits: cfg.limits,
+        dt_s,
+    };
+    follow_course(dir, &input)
 }
 
 /// A target that stays where it is: the fallback if a model cannot be built.
@@ -333,6 +388,21 @@ fn finish(
             })
             .collect(),
         target_path: trajectory.iter().map(|s| s.target_pos).collect(),
+        obstacles: scenario
+            .obstacles
+            .as_ref()
+            .map(|o| {
+                o.field
+                    .obstacles()
+                    .iter()
+                    .map(|ob| ObstacleOutline {
+                        outline: ob.outline(64),
+                        bounding_circle: ob.bounding_circle(),
+                        appears_at_s: ob.appears_at_s(),
+                    })
+                    .collect()
+            })
+            .unwrap_or_default(),
         roads: scenario
             .target
             .road_network()

@@ -262,6 +262,30 @@ pub struct PredictorSettings {
     pub reachable_model: standoff_predict::ReachableModel,
 }
 
+/// `[[obstacles]]` and `[avoidance]`: the no-fly zones and how the UAVs plan around them
+/// (paper section 4, standoff-obstacles).
+#[derive(Debug, Clone)]
+#[non_exhaustive]
+pub struct ObstacleSettings {
+    /// Every obstacle with its appearance time.
+    pub field: standoff_obstacles::ObstacleField,
+    /// The path planner (exact tangent graph by default, or the paper's MEO search).
+    pub planner: standoff_obstacles::Planner,
+    /// Inflation of the obstacles' bounding circles before planning (m); `None`: each UAV's
+    /// [`standoff_obstacles::safety_margin_m`] at its maximum speed and turn limit.
+    pub safety_margin_m: Option<f64>,
+}
+
+impl ObstacleSettings {
+    /// The inflation used for `uav` with sample period `dt_s` (m).
+    pub fn margin_for(&self, uav: &UavConfig, dt_s: f64) -> f64 {
+        self.safety_margin_m.unwrap_or_else(|| {
+            let v = uav.limits.speed_max_m_s;
+            standoff_obstacles::safety_margin_m(v, uav.limits.turn_rate_limit_rad_s(v), dt_s)
+        })
+    }
+}
+
 /// `[metrics]`.
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
@@ -288,6 +312,7 @@ pub struct Scenario {
     pub(crate) target: TargetSpec,
     pub(crate) metrics: MetricsSettings,
     pub(crate) predictor: Option<PredictorSettings>,
+    pub(crate) obstacles: Option<ObstacleSettings>,
     pub(crate) sweep: Option<toml::Table>,
 }
 
@@ -330,6 +355,11 @@ impl Scenario {
     /// The particle predictor settings, if the scenario has `[predictor]`.
     pub fn predictor(&self) -> Option<&PredictorSettings> {
         self.predictor.as_ref()
+    }
+
+    /// The obstacles and avoidance settings, if the scenario has `[[obstacles]]`.
+    pub fn obstacles(&self) -> Option<&ObstacleSettings> {
+        self.obstacles.as_ref()
     }
 
     /// The raw `[sweep]` table (for `standoff sweep`), if the file has one.

@@ -51,6 +51,8 @@ pub struct UavSample {
     pub reference_pos: DVec2,
     /// Particle tracking, for scenarios with a predictor.
     pub track: Option<TrackSample>,
+    /// The UAV follows a planned path around obstacles instead of its law.
+    pub avoiding: bool,
 }
 
 /// One sample of a run: the time, the target and every UAV.
@@ -84,14 +86,15 @@ fn num(out: &mut String, v: f64) {
 /// uav{i}_cmd_heading_deg, uav{i}_feasible, uav{i}_ref_x_m, uav{i}_ref_y_m`; with a
 /// predictor also `uav{i}_est_x_m, uav{i}_est_y_m, uav{i}_est_spread_m, uav{i}_dest_x_m,
 /// uav{i}_dest_y_m, uav{i}_searching` (the destination fields are empty before the first
-/// plan). Numbers have 6 decimals, flags are `0`/`1`, line ends are `\n`. Deterministic: the
-/// same result gives the same bytes.
+/// plan); with obstacles also `uav{i}_avoiding`. Numbers have 6 decimals, flags are
+/// `0`/`1`, line ends are `\n`. Deterministic: the same result gives the same bytes.
 pub fn trajectory_csv(result: &RunResult) -> String {
     let n_uavs = result.trajectory.first().map_or(0, |s| s.uavs.len());
     let tracked = result
         .trajectory
         .first()
         .is_some_and(|s| s.uavs.iter().any(|u| u.track.is_some()));
+    let obstacles = !result.plot.obstacles.is_empty();
     let mut out = String::with_capacity(64 + result.trajectory.len() * (48 + 110 * n_uavs));
     out.push_str("t_s,target_x_m,target_y_m,target_vx_m_s,target_vy_m_s");
     for i in 0..n_uavs {
@@ -121,6 +124,9 @@ pub fn trajectory_csv(result: &RunResult) -> String {
             ] {
                 let _ = write!(out, ",uav{i}_{col}");
             }
+        }
+        if obstacles {
+            let _ = write!(out, ",uav{i}_avoiding");
         }
     }
     out.push('\n');
@@ -173,6 +179,9 @@ pub fn trajectory_csv(result: &RunResult) -> String {
                 } else {
                     ",0"
                 });
+            }
+            if obstacles {
+                out.push_str(if u.avoiding { ",1" } else { ",0" });
             }
         }
         out.push('\n');

@@ -5,6 +5,7 @@
 //! types: serde stops at the first), then checks every value and collects every problem with
 //! its key path and line. Doubtful but runnable input becomes a warning and a [`Flag`].
 
+mod obstacles;
 mod predictor;
 mod target;
 mod uav;
@@ -333,12 +334,16 @@ impl Checker<'_> {
                 )
                 .map(Some),
         };
-        if file.obstacles.is_some() {
-            self.problem(
-                &root.key("obstacles"),
-                "obstacles are not wired into the simulator yet",
-            );
-        }
+        let obstacles = match (file.obstacles, file.avoidance) {
+            (None, None) => Some(None),
+            (None, Some(_)) => {
+                self.problem(&root.key("avoidance"), "applies only with [[obstacles]]");
+                None
+            }
+            (Some(list), avoidance) => self
+                .obstacles(list, avoidance, uavs.as_deref(), target.as_ref())
+                .map(Some),
+        };
         Some(Scenario {
             name: name?,
             warnings: Vec::new(),
@@ -350,6 +355,7 @@ impl Checker<'_> {
             target: target?,
             metrics: metrics?,
             predictor: predictor?,
+            obstacles: obstacles?,
             sweep: file.sweep,
         })
     }

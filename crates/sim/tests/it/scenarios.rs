@@ -108,3 +108,72 @@ fn the_documented_example_is_valid() {
     assert_eq!(s.uavs().len(), 2);
     assert!(s.warnings.is_empty());
 }
+
+#[test]
+fn every_obstacle_scenario_keeps_its_flown_segments_clear() {
+    let mut count = 0;
+    for path in scenario_files() {
+        let s = standoff_sim::load_scenario(&path).unwrap();
+        if s.obstacles().is_none() {
+            continue;
+        }
+        count += 1;
+        let r = standoff_sim::run(&s);
+        for u in &r.summary.uavs {
+            let c = u.metrics.min_obstacle_clearance_m.unwrap();
+            assert!(
+                c >= 0.0,
+                "{}: {} flies {c} m into an obstacle",
+                path.display(),
+                u.name
+            );
+        }
+        // The avoidance did something in every obstacle scenario.
+        assert!(
+            r.trajectory
+                .iter()
+                .any(|s| s.uavs.iter().any(|u| u.avoiding)),
+            "{}",
+            path.display()
+        );
+    }
+    assert!(count >= 5, "{count} obstacle scenarios");
+}
+
+#[test]
+fn an_obstacle_appearing_mid_flight_is_avoided_only_once_known() {
+    let r = run("obstacle-appears");
+    let first = r
+        .trajectory
+        .iter()
+        .find(|s| s.uavs[0].avoiding)
+        .map(|s| s.t_s)
+        .unwrap();
+    assert!(
+        first >= 8.0,
+        "avoiding from {first} s, the obstacle appears at 8 s"
+    );
+    let csv = standoff_sim::trajectory_csv(&r);
+    assert!(csv.lines().next().unwrap().ends_with(",uav0_avoiding"));
+}
+
+#[test]
+fn the_orbit_through_an_obstacle_is_left_and_rejoined() {
+    let r = run("obstacle-on-orbit");
+    // Lap after lap the UAV leaves the orbit for the detour and comes back to it.
+    let switches = r
+        .trajectory
+        .windows(2)
+        .filter(|w| !w[0].uavs[0].avoiding && w[1].uavs[0].avoiding)
+        .count();
+    assert!(switches >= 3, "{switches} detours");
+    let near_orbit = r
+        .trajectory
+        .iter()
+        .filter(|s| (s.uavs[0].range_m - 80.0).abs() < 2.0)
+        .count();
+    assert!(
+        near_orbit > r.trajectory.len() / 4,
+        "{near_orbit} samples on the orbit"
+    );
+}

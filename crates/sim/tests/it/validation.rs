@@ -344,3 +344,53 @@ fn doubtful_input_warns_and_flags() {
         ]
     );
 }
+
+#[test]
+fn obstacle_messages() {
+    let with = |obstacle: &str| format!("{BASE}\n[[obstacles]]\n{obstacle}\n");
+    let e = errors(&with("shape = \"hexagon\""));
+    assert_eq!(
+        e,
+        [
+            "scenarios/bad.toml: obstacles[0].shape: unknown obstacle shape \"hexagon\", expected one of \"circle\", \"polygon\", \"rectangle\", \"capsule\" (line 20)"
+        ]
+    );
+    let e = errors(&with(
+        "shape = \"circle\"\ncenter_m = [50.0, 0.0]\nradius_m = -1.0",
+    ));
+    assert_eq!(
+        e,
+        ["scenarios/bad.toml: obstacles[0].radius_m: must be > 0, got -1 (line 22)"]
+    );
+    let e = errors(&with(
+        "shape = \"polygon\"\nvertices_m = [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]",
+    ));
+    assert_eq!(e.len(), 1, "{e:?}");
+    assert!(e[0].starts_with("scenarios/bad.toml: obstacles[0]: convex polygon needs at least 3 points not all on one line"), "{e:?}");
+    let e = errors(&with(
+        "shape = \"circle\"\ncenter_m = [50.0, 0.0]\nradius_m = 5.0\nvertices_m = []",
+    ));
+    assert_eq!(
+        e,
+        [
+            "scenarios/bad.toml: obstacles[0].vertices_m: is not a key of obstacle shape \"circle\" (its keys: center_m, radius_m, appears_at_s) (line 23)"
+        ]
+    );
+    let e = errors(&format!("{BASE}\n[avoidance]\nplanner = \"exact\"\n"));
+    assert_eq!(
+        e,
+        ["scenarios/bad.toml: avoidance: applies only with [[obstacles]] (line 19)"]
+    );
+    // Starting inside an obstacle is a warning, not an error.
+    let s = standoff_sim::parse_scenario(
+        &with("shape = \"circle\"\ncenter_m = [100.0, 100.0]\nradius_m = 10.0"),
+        Path::new("inside.toml"),
+    )
+    .unwrap();
+    assert_eq!(
+        s.warnings,
+        [
+            "uavs[0].position_m: the UAV starts inside an obstacle: it leaves it by the shortest way first"
+        ]
+    );
+}
