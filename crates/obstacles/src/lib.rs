@@ -15,7 +15,9 @@
 //!   ([`Obstacle::signed_distance_to_segment`], parry's distance and contact queries on the
 //!   real shape).
 //! - [`ObstacleField`]: [`ObstacleField::known_at`] (circles known at a time),
-//!   [`ObstacleField::planning_circles`] (inflated), [`ObstacleField::segment_clearance_m`]
+//!   [`ObstacleField::planning_circles`] (inflated), [`ObstacleField::planning_circles_from`]
+//!   (inflated as seen from the UAV: the margin is a buffer), [`ObstacleField::plan`] (one
+//!   planning cycle), [`ObstacleField::segment_clearance_m`]
 //!   (signed clearance of a flown segment, negative inside; the simulator's
 //!   `min_obstacle_clearance_m`). Overlapping circles are planned around as their union; see
 //!   [`ObstacleField`] for why, and [`merge_overlapping`] / [`enclosing_circle`] for the
@@ -31,8 +33,13 @@
 //!   obstacle, unreachable goal, fallback).
 //! - [`orbit_blockage`] / [`OrbitBlockage`]: where the standoff orbit runs through obstacles
 //!   and the point beyond them to rejoin it.
-//! - [`Path`] / [`PathPiece`]: lines and arcs with length, [`Path::direction_at_start`] and
-//!   [`Path::first_waypoint`] for guidance, [`Path::sample`] for plots and checks.
+//! - [`Path`] / [`PathPiece`]: lines and arcs with length; for guidance [`Path::course`]
+//!   (the course for one sampled step), [`Path::direction_at_start`] and
+//!   [`Path::first_waypoint`]; [`Path::sample`] and [`Path::point_at`] for plots and checks.
+//!
+//! In the loop, each planning cycle: `field.plan(&planner, uav_pos, goal, t_s, margin)`, then
+//! steer along `plan.path.course(V * dt)` (turn-limited), unless `plan.is_direct()`, when
+//! the guidance law can fly as without obstacles.
 //!
 //! # Example
 //!
@@ -56,7 +63,7 @@
 //! for w in plan.path.sample(1.0).windows(2) {
 //!     assert!(field.segment_clearance_m(w[0], w[1], 0.0) > 0.0);
 //! }
-//! let course = plan.path.direction_at_start().unwrap(); // steer along the first leg
+//! let course = plan.path.course(14.0).unwrap(); // steer along the plan for one step
 //! assert!((course.length() - 1.0).abs() < 1e-12);
 //! ```
 
