@@ -71,10 +71,12 @@ impl Table {
 /// chord). Edges are generated lazily when a node is expanded: nodes are tangent points
 /// `(circle, direction of travel, point)`; an edge is an arc along the node's circle from the
 /// node's point to a departure point, then the tangent segment to the next circle (or the
-/// goal). Arcs that run inside another (overlapping) circle are excluded when generated;
-/// segments crossing a circle are excluded when popped, so only edges that A* would use are
-/// checked against all circles. The result is exact for any set of circles, overlapping or
-/// not (around overlaps it is the shortest path around their union).
+/// goal). A candidate edge is queued with the chord instead of the arc (a lower bound, so A*
+/// stays exact); when popped, its arc is priced and checked against overlapping circles and
+/// it is queued again at its true cost; when popped again, its segment is checked against
+/// all circles (once per tangent point). So only edges that A* would use are checked. The
+/// result is exact for any set of circles, overlapping or not (around overlaps it is the
+/// shortest path around their union).
 ///
 /// Edge cases (see [`Plan`]): start inside a circle: leaves straight to the nearest free
 /// point first (`start_inside`); goal inside: the goal is moved to the nearest free point
@@ -82,8 +84,8 @@ impl Table {
 /// path, `reachable == false`. Circles with radius `<= 1e-6` m are ignored; a leg may graze a
 /// circle by at most `1e-6` m.
 ///
-/// Cost: each expansion generates `4 n + 1` candidate edges; a segment is checked against the
-/// `n` circles only when popped. It always terminates: each of the at most `4 n (n + 1)`
+/// Cost: each expansion generates `4 n + 1` candidate edges (about 0.1-0.5 ms for 50
+/// circles, see the crate's bench). It always terminates: each of the at most `4 n (n + 1)`
 /// tangent points is expanded at most once.
 ///
 /// Errors: a non-finite start, goal, circle centre or radius.
