@@ -1,4 +1,5 @@
-//! Command-line definitions (clap derive): `run`, `validate`, `figures`.
+//! Command-line definitions (clap derive): `run`, `validate`, `figures`, `sweep`,
+//! `sweep-merge`.
 
 use std::path::PathBuf;
 
@@ -40,6 +41,10 @@ pub enum Command {
     Validate(ValidateArgs),
     /// Regenerate the paper's figures (SVG + CSV of the plotted data per figure).
     Figures(FiguresArgs),
+    /// Run a Monte Carlo campaign: every grid point x seed of the scenario's [sweep] table.
+    Sweep(crate::sweep_cmd::SweepArgs),
+    /// Join the output folders of `standoff sweep --shard` runs into one campaign.
+    SweepMerge(crate::sweep_cmd::SweepMergeArgs),
 }
 
 /// Arguments of `standoff run`.

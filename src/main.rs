@@ -1,4 +1,5 @@
-//! The `standoff` command-line tool: `run`, `validate` and `figures` (see `standoff --help`).
+//! The `standoff` command-line tool: `run`, `validate`, `figures`, `sweep` and `sweep-merge`
+//! (see `standoff --help`).
 //!
 //! Exit status: 0 on success, 2 on bad input (usage errors, unreadable or invalid
 //! scenarios), 1 on any other failure. Errors are one message on stderr; warnings go to
@@ -11,6 +12,7 @@ mod figures;
 mod output;
 mod plot;
 mod simplot;
+mod sweep_cmd;
 
 use std::process::ExitCode;
 
@@ -51,5 +53,7 @@ fn dispatch(cli: &Cli) -> Result<(), CliError> {
         Command::Run(args) => commands::run::run(args),
         Command::Validate(args) => commands::validate::validate(args),
         Command::Figures(args) => figures::figures(args),
+        Command::Sweep(args) => sweep_cmd::sweep(args),
+        Command::SweepMerge(args) => sweep_cmd::sweep_merge(args),
     }
 }

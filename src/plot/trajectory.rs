@@ -4,6 +4,7 @@
 use glam::DVec2;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::{Bounds, FONT, PlotError, circle_points, color, equal_aspect_ranges, plot_err};
 
@@ -32,8 +33,19 @@ pub struct TrajectoryPlot {
     pub target_m: Vec<DVec2>,
     /// Road segments for the background.
     pub roads_m: Vec<(DVec2, DVec2)>,
-    /// Obstacle bounding circles (centre, radius in m).
-    pub obstacles_m: Vec<(DVec2, f64)>,
+    /// Obstacles (no-fly zones).
+    pub obstacles_m: Vec<ObstacleShape>,
+}
+
+/// One obstacle as drawn: its real outline filled, its bounding circle dashed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObstacleShape {
+    /// Boundary of the real shape (m), closed or not.
+    pub outline_m: Vec<DVec2>,
+    /// The bounding circle the planners avoid: centre and radius (m).
+    pub bounding_m: (DVec2, f64),
+    /// When the UAV learns of it (s); later than 0 is written next to it.
+    pub appears_at_s: f64,
 }
 
 impl TrajectoryPlot {
@@ -49,8 +61,9 @@ impl TrajectoryPlot {
             }
         }
         self.target_m.iter().for_each(|p| b.add(*p));
-        for (c, r) in &self.obstacles_m {
-            b.add_disc(*c, *r);
+        for o in &self.obstacles_m {
+            o.outline_m.iter().for_each(|p| b.add(*p));
+            b.add_disc(o.bounding_m.0, o.bounding_m.1);
         }
         if b.is_empty() {
             for (a, c) in &self.roads_m {
@@ -126,15 +139,51 @@ pub fn draw_panel<DB: DrawingBackend>(
     }
     if !plot.obstacles_m.is_empty() {
         let fill = RGBColor(120, 120, 120).mix(0.35);
+        let edge = RGBColor(90, 90, 90);
         chart
             .draw_series(
                 plot.obstacles_m
                     .iter()
-                    .map(|(c, r)| Polygon::new(circle_points(*c, *r, 96), fill.filled())),
+                    .map(|o| Polygon::new(finite_xy(&o.outline_m), fill.filled())),
             )
             .map_err(plot_err)?
             .label("obstacle")
             .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], fill.filled()));
+        for (k, o) in plot.obstacles_m.iter().enumerate() {
+            let (c, r) = o.bounding_m;
+            if !(c.is_finite() && r.is_finite() && r > 0.0) {
+                continue;
+            }
+            let series = chart
+                .draw_series(DashedLineSeries::new(
+                    circle_points(c, r, 120),
+                    4,
+                    4,
+                    edge.stroke_width(1),
+                ))
+                .map_err(plot_err)?;
+            if k == 0 {
+                series
+                    .label("obstacle bounding circle")
+                    .legend(move |(x, y)| {
+                        EmptyElement::at((x, y))
+                            + PathElement::new(vec![(0, 0), (5, 0)], edge.stroke_width(1))
+                            + PathElement::new(vec![(9, 0), (14, 0)], edge.stroke_width(1))
+                    });
+            }
+            if o.appears_at_s > 0.0 && o.appears_at_s.is_finite() {
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("appears at {} s", super::fmt_tick(o.appears_at_s)),
+                        (c.x, c.y),
+                        (FONT, 12)
+                            .into_font()
+                            .color(&edge)
+                            .pos(Pos::new(HPos::Center, VPos::Center)),
+                    )))
+                    .map_err(plot_err)?;
+            }
+        }
     }
     if !plot.target_m.is_empty() {
         chart
@@ -206,7 +255,9 @@ pub fn draw_panel<DB: DrawingBackend>(
                 .map_err(plot_err)?;
             if k == 0 {
                 series.label("standoff circle (at end)").legend(|(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], BLACK.stroke_width(1))
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (6, 0)], BLACK.stroke_width(1))
+                        + PathElement::new(vec![(10, 0), (16, 0)], BLACK.stroke_width(1))
                 });
             }
         }
@@ -330,6 +381,29 @@ mod tests {
                 h - 2 * MARGIN_PX - X_LABEL_PX
             )
         );
+    }
+
+    #[test]
+    fn obstacles_draw_outline_circle_and_appearance_time() {
+        let mut p = sample();
+        p.obstacles_m = vec![
+            ObstacleShape {
+                outline_m: vec![
+                    DVec2::new(40.0, 40.0),
+                    DVec2::new(60.0, 40.0),
+                    DVec2::new(50.0, 60.0),
+                ],
+                bounding_m: (DVec2::new(50.0, 46.0), 14.0),
+                appears_at_s: 60.0,
+            },
+            ObstacleShape {
+                outline_m: vec![],
+                bounding_m: (DVec2::ZERO, f64::NAN),
+                appears_at_s: 0.0,
+            },
+        ];
+        let svg = render_svg(&p).unwrap();
+        assert!(svg.contains("obstacle bounding circle") && svg.contains("appears at 60 s"));
     }
 
     #[test]

@@ -2,7 +2,9 @@
 
 mod bad;
 mod cli;
+mod determinism;
 mod figures;
 mod helpers;
 mod results;
 mod snapshots;
+mod sweep;

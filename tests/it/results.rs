@@ -135,6 +135,30 @@ fn table(prefix: &str) -> String {
     t
 }
 
+/// The measured table of fig14 (particle-filter tracking): estimation error and search time.
+fn fig14_table() -> String {
+    let mut t = String::from(
+        "| scenario | law | standoff_rms_m | asb_m | fov_fraction | estimation_rms_m | search_fraction |\n\
+         | --- | --- | ---: | ---: | ---: | ---: | ---: |\n",
+    );
+    for file in scenarios("fig14") {
+        let v = run_json(&file);
+        let name = v["name"].as_str().unwrap_or("?").to_owned();
+        for block in uav_blocks(&v) {
+            t.push_str(&format!(
+                "| {name} | {} | {} | {} | {} | {} | {} |\n",
+                block["law"].as_str().unwrap_or("?"),
+                fmt(metric(block, "standoff_rms_m")),
+                fmt(metric(block, "asb_m")),
+                fmt(metric(block, "fov_fraction")),
+                fmt(metric(block, "estimation_rms_m")),
+                fmt(metric(block, "search_fraction")),
+            ));
+        }
+    }
+    t
+}
+
 /// The fig06/fig07 numbers of the figures' CSVs, as written by `standoff figures`.
 fn fig06_07_table() -> String {
     let dir = tempfile::tempdir().unwrap();
@@ -205,6 +229,9 @@ fn results_md_holds_the_measured_numbers() {
         if let Err(e) = check_block(&mut doc, prefix, &table(prefix)) {
             errors.push(e);
         }
+    }
+    if let Err(e) = check_block(&mut doc, "fig14", &fig14_table()) {
+        errors.push(e);
     }
     if let Err(e) = check_block(&mut doc, "fig06-fig07", &fig06_07_table()) {
         errors.push(e);
