@@ -23,10 +23,16 @@
 //! particles if the particles filled their bounding box (so a dense cloud straddled by the
 //! disc boundary costs few exact tests), but never coarser than the build radius divided by
 //! `cells_per_radius` ([`DEFAULT_CELLS_PER_RADIUS`]), and the grid has at most
-//! `max(4096, 4 N)` cells. What remains proportional to the particles is the band along
-//! the boundary: the particles within about one pitch of the circle are tested one by one,
-//! so a dense road running along the edge of the field of view is the costly case (any
-//! exact method must look at those particles).
+//! `max(4096, 4 N)` cells.
+//!
+//! Particles on roads lie on lines, so the cells they occupy hold far more than 8 of them.
+//! Every cell with more than 64 particles therefore gets its own sub-grid (about 8
+//! particles per sub-cell if they filled it, at most 32 x 32), its particles re-sorted by
+//! sub-cell, and a boundary crossing such a cell runs the same row algorithm on the
+//! sub-grid. What remains proportional to the particles is the thin band along the circle:
+//! particles within about one (sub-)cell of it are tested one by one, so a dense road
+//! running along the edge of the field of view stays the costly case (any exact method
+//! must look at those particles).
 //!
 //! # Exactness
 //!
@@ -41,6 +47,25 @@ use glam::DVec2;
 
 /// Default coarsest grid resolution: at least this many cells per field-of-view radius.
 pub const DEFAULT_CELLS_PER_RADIUS: f64 = 16.0;
+
+/// Cells holding more particles than this get a sub-grid (see the module docs).
+const HEAVY_CELL: usize = 64;
+
+/// Target number of particles per sub-cell of a heavy cell.
+const PARTICLES_PER_SUBCELL: f64 = 8.0;
+
+/// A sub-grid of `side x side` sub-cells over one heavy cell.
+#[derive(Debug, Clone, Copy, Default)]
+struct SubGrid {
+    x0: f64,
+    y0: f64,
+    pitch: f64,
+    side: usize,
+    /// Index of its first entry in `sub_start`.
+    first: usize,
+    /// The heavy cell it covers (row-major index).
+    cell: usize,
+}
 
 /// Target number of particles per cell for the density rule of the grid pitch.
 const PARTICLES_PER_CELL: f64 = 8.0;
@@ -109,6 +134,18 @@ pub struct CoverageIndex {
     accepted: Vec<u32>,
     /// Scratch: next free slot of each cell during the scatter.
     cursor: Vec<u32>,
+    /// Number of heavy cells before each cell (row-major); `nx * ny + 1` entries. The
+    /// sub-grids of the heavy cells in `from..to` are `subgrids[heavy_before[from]..
+    /// heavy_before[to]]`.
+    heavy_before: Vec<u32>,
+    /// Sub-grids of the heavy cells, in cell order.
+    subgrids: Vec<SubGrid>,
+    /// Start offsets (into `sorted`) of the sub-cells of every sub-grid, `side^2 + 1` each.
+    sub_start: Vec<u32>,
+    /// Scratch for sorting a heavy cell.
+    scratch_sorted: Vec<[f64; 3]>,
+    scratch_ids: Vec<u32>,
+    scratch_counts: Vec<u32>,
     total_weight: f64,
 }
 
@@ -116,6 +153,28 @@ pub struct CoverageIndex {
 #[inline]
 fn usable(p: DVec2, w: f64) -> bool {
     p.is_finite() && w.is_finite() && w > 0.0
+}
+
+/// One disc query: centre, squared radius and its classification bounds.
+struct Query {
+    cx: f64,
+    cy: f64,
+    r2: f64,
+    r2_in: f64,
+    r2_out: f64,
+}
+
+/// Nearest and farthest distance from `v` to the interval `[lo, hi]`.
+#[inline]
+fn interval_distances(v: f64, lo: f64, hi: f64) -> (f64, f64) {
+    let near = if v < lo {
+        lo - v
+    } else if v > hi {
+        v - hi
+    } else {
+        0.0
+    };
+    (near, (v - lo).max(hi - v))
 }
 
 /// Sum of the weights of the particles with `(p - c).length_squared() <= r * r`, by testing
@@ -280,6 +339,9 @@ impl CoverageIndex {
         self.cell_start.clear();
         self.total_weight = 0.0;
         self.bounds = CloudBounds::default();
+        self.heavy_before.clear();
+        self.subgrids.clear();
+        self.sub_start.clear();
         if n == 0 {
             self.nx = 0;
             self.ny = 0;
@@ -349,6 +411,7 @@ impl CoverageIndex {
             let p = positions[i as usize];
             sorted[slot] = [p.x, p.y, weights[i as usize]];
         }
+        self.build_subgrids(lo, cell);
         self.cum.reserve(n + 1);
         let mut acc = 0.0;
         self.cum.push(0.0);
@@ -423,6 +486,13 @@ impl CoverageIndex {
         let j0 = row_lo.max(0.0) as usize;
         let j1 = row_hi.min(ny - 1.0) as usize;
 
+        let q = Query {
+            cx,
+            cy,
+            r2,
+            r2_in,
+            r2_out,
+        };
         let mut sum = 0.0;
         for j in j0..=j1 {
             let y_lo = oy + j as f64 * cell - e;
@@ -466,12 +536,153 @@ impl CoverageIndex {
                     let in_start = self.cell_start[base + a] as usize;
                     let in_end = self.cell_start[base + b + 1] as usize;
                     sum += self.cum[in_end] - self.cum[in_start];
-                    sum += self.exact(start, in_start, cx, cy, r2);
-                    sum += self.exact(in_end, end, cx, cy, r2);
+                    sum += self.partial_cells(base + i_lo, base + a, &q);
+                    sum += self.partial_cells(base + b + 1, base + i_hi + 1, &q);
                     continue;
                 }
             }
-            sum += self.exact(start, end, cx, cy, r2);
+            sum += self.partial_cells(base + i_lo, base + i_hi + 1, &q);
+        }
+        sum
+    }
+
+    /// Gives every cell with more than [`HEAVY_CELL`] particles a sub-grid, re-sorting its
+    /// particles by sub-cell (a permutation within the cell's range).
+    fn build_subgrids(&mut self, lo: DVec2, cell: f64) {
+        let cells = self.nx * self.ny;
+        self.heavy_before.clear();
+        self.heavy_before.reserve(cells + 1);
+        self.subgrids.clear();
+        self.sub_start.clear();
+        for c in 0..cells {
+            self.heavy_before.push(self.subgrids.len() as u32);
+            let (a, b) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
+            let count = b - a;
+            if count <= HEAVY_CELL {
+                continue;
+            }
+            let side = ((count as f64 / PARTICLES_PER_SUBCELL).sqrt().ceil() as usize).clamp(2, 32);
+            let (ix, iy) = (c % self.nx, c / self.nx);
+            let x0 = lo.x + ix as f64 * cell;
+            let y0 = lo.y + iy as f64 * cell;
+            let pitch = cell / side as f64;
+            let inv = 1.0 / pitch;
+            let subs = side * side;
+            self.scratch_ids.clear();
+            self.scratch_ids
+                .extend(self.sorted[a..b].iter().map(|&[x, y, _]| {
+                    // Negative offsets (rounding just below the cell edge) saturate to 0.
+                    let sx = (((x - x0) * inv) as usize).min(side - 1);
+                    let sy = (((y - y0) * inv) as usize).min(side - 1);
+                    (sy * side + sx) as u32
+                }));
+            self.scratch_counts.clear();
+            self.scratch_counts.resize(subs + 1, 0);
+            for &k in &self.scratch_ids {
+                self.scratch_counts[k as usize + 1] += 1;
+            }
+            for k in 0..subs {
+                self.scratch_counts[k + 1] += self.scratch_counts[k];
+            }
+            let first = self.sub_start.len();
+            self.sub_start
+                .extend(self.scratch_counts.iter().map(|&o| (a + o as usize) as u32));
+            self.scratch_sorted.clear();
+            self.scratch_sorted.resize(count, [0.0; 3]);
+            for (p, &k) in self.sorted[a..b].iter().zip(&self.scratch_ids) {
+                let slot = &mut self.scratch_counts[k as usize];
+                self.scratch_sorted[*slot as usize] = *p;
+                *slot += 1;
+            }
+            self.sorted[a..b].copy_from_slice(&self.scratch_sorted);
+            self.subgrids.push(SubGrid {
+                x0,
+                y0,
+                pitch,
+                side,
+                first,
+                cell: c,
+            });
+        }
+        self.heavy_before.push(self.subgrids.len() as u32);
+    }
+
+    /// Weight inside the disc of the cells `from..to` (flat cell indices of one row) that
+    /// the boundary may cross: light cells tested particle by particle, heavy cells through
+    /// their sub-grid.
+    #[inline]
+    fn partial_cells(&self, from: usize, to: usize, q: &Query) -> f64 {
+        let (h0, h1) = (
+            self.heavy_before[from] as usize,
+            self.heavy_before[to] as usize,
+        );
+        let mut sum = 0.0;
+        let mut light_from = from;
+        for g in &self.subgrids[h0..h1] {
+            sum += self.exact(
+                self.cell_start[light_from] as usize,
+                self.cell_start[g.cell] as usize,
+                q.cx,
+                q.cy,
+                q.r2,
+            );
+            sum += self.subgrid_weight(g, q);
+            light_from = g.cell + 1;
+        }
+        sum + self.exact(
+            self.cell_start[light_from] as usize,
+            self.cell_start[to] as usize,
+            q.cx,
+            q.cy,
+            q.r2,
+        )
+    }
+
+    /// Weight inside the disc of one heavy cell: the row algorithm of
+    /// [`CoverageIndex::weight_within`] on its sub-grid (sub-cells of a sub-row are
+    /// contiguous), exact tests only in the sub-cells the boundary may cross.
+    fn subgrid_weight(&self, g: &SubGrid, q: &Query) -> f64 {
+        let e = self.margin_m;
+        let inv = 1.0 / g.pitch;
+        let side = g.side as f64;
+        let mut sum = 0.0;
+        for sy in 0..g.side {
+            let y_lo = g.y0 + sy as f64 * g.pitch - e;
+            let y_hi = g.y0 + (sy + 1) as f64 * g.pitch + e;
+            let (dy_near, dy_far) = interval_distances(q.cy, y_lo, y_hi);
+            let dy_near2 = dy_near * dy_near;
+            if dy_near2 > q.r2_out {
+                continue;
+            }
+            let hw_out = (q.r2_out - dy_near2).sqrt() + e;
+            let col_lo = ((q.cx - hw_out - g.x0) * inv).floor();
+            let col_hi = ((q.cx + hw_out - g.x0) * inv).floor();
+            if col_hi < 0.0 || col_lo >= side {
+                continue;
+            }
+            let i_lo = col_lo.max(0.0) as usize;
+            let i_hi = col_hi.min(side - 1.0) as usize;
+            let row = g.first + sy * g.side;
+            let start = self.sub_start[row + i_lo] as usize;
+            let end = self.sub_start[row + i_hi + 1] as usize;
+            if start == end {
+                continue;
+            }
+            let dy_far2 = dy_far * dy_far;
+            if dy_far2 < q.r2_in {
+                let hw_in = (q.r2_in - dy_far2).sqrt();
+                let a = ((q.cx - hw_in + e - g.x0) * inv).ceil().max(i_lo as f64);
+                let b = (((q.cx + hw_in - e - g.x0) * inv).floor() - 1.0).min(i_hi as f64);
+                if a <= b {
+                    let in_start = self.sub_start[row + a as usize] as usize;
+                    let in_end = self.sub_start[row + b as usize + 1] as usize;
+                    sum += self.cum[in_end] - self.cum[in_start];
+                    sum += self.exact(start, in_start, q.cx, q.cy, q.r2);
+                    sum += self.exact(in_end, end, q.cx, q.cy, q.r2);
+                    continue;
+                }
+            }
+            sum += self.exact(start, end, q.cx, q.cy, q.r2);
         }
         sum
     }
@@ -518,6 +729,32 @@ mod tests {
             let r = rng.random_range(0.0..40.0);
             let brute = brute_force_weight_within(&pts, &w, c, r);
             assert_abs_diff_eq!(index.weight_within(c, r), brute, epsilon = 1e-9);
+        }
+    }
+
+    #[test]
+    fn heavy_cells_use_sub_grids_and_stay_exact() {
+        // Particles dense on two crossing roads: most occupied cells are heavy.
+        let mut rng = Pcg64::seed_from_u64(11);
+        let pts: Vec<DVec2> = (0..20_000)
+            .map(|i| {
+                let t: f64 = rng.random_range(-40.0..40.0);
+                if i % 2 == 0 {
+                    DVec2::new(t, 3.0)
+                } else {
+                    DVec2::new(-5.0, t)
+                }
+            })
+            .collect();
+        let w: Vec<f64> = (0..pts.len()).map(|_| rng.random_range(0.1..1.0)).collect();
+        let index = CoverageIndex::build(&pts, &w, 30.0);
+        assert!(!index.subgrids.is_empty());
+        let total: f64 = w.iter().sum();
+        for _ in 0..300 {
+            let c = DVec2::new(rng.random_range(-70.0..70.0), rng.random_range(-70.0..70.0));
+            let r = rng.random_range(5.0..60.0);
+            let brute = brute_force_weight_within(&pts, &w, c, r);
+            assert_abs_diff_eq!(index.weight_within(c, r), brute, epsilon = 1e-12 * total);
         }
     }
 

@@ -8,6 +8,10 @@
 //! - `road_edge_of_view`: the same cloud with the UAV placed so that the field-of-view
 //!   boundary of the candidates runs through the cloud (the expensive case for exact
 //!   counting), and a miss (negative information) as the observation.
+//! - `road_junction_edge`: the hard case. Particles leave a junction on all four streets
+//!   (two seconds of prediction, no update yet); the UAV, 80 m south of the junction, sees
+//!   nothing (a miss), and the candidates' field-of-view boundaries cross the streets, where
+//!   the particles lie densely on lines: many particles near the boundary need exact tests.
 //! - `free_space`: nearly-constant-velocity particles after five detections.
 
 #![allow(dead_code)]
@@ -44,7 +48,8 @@ pub struct Cycle {
     pub rng: Pcg64,
 }
 
-fn grid_network() -> Arc<RoadNetwork> {
+/// A 7 x 7 grid of two-way streets, 100 m blocks.
+pub fn grid_network() -> Arc<RoadNetwork> {
     let k = 7;
     let nodes: Vec<DVec2> = (0..k * k)
         .map(|i| DVec2::new((i % k) as f64 * 100.0, (i / k) as f64 * 100.0))
@@ -143,6 +148,40 @@ pub fn road_cycle(edge_of_view: bool) -> Cycle {
     }
 }
 
+/// Particles spreading from a junction, the UAV south of it with a miss.
+pub fn junction_cycle() -> Cycle {
+    let net = grid_network();
+    let motion = RoadMotion {
+        speed_min_m_s: 5.0,
+        speed_max_m_s: 15.0,
+        speed_noise_std_m_s: 1.0,
+        u_turn_probability: 0.05,
+    };
+    let mut rng = Pcg64::seed_from_u64(7);
+    let prior = TargetPrior {
+        pos: DVec2::new(300.0, 300.0),
+        pos_std_m: 5.0,
+        vel: DVec2::ZERO,
+        vel_std_m_s: 0.0,
+    };
+    let config = PredictorConfig {
+        particle_count: N,
+        ..PredictorConfig::default()
+    };
+    let mut pf = ParticlePredictor::road(net, motion, &prior, &config, &mut rng).expect("pf");
+    pf.predict(1.0, &mut rng);
+    let sensor = SensorModel::new(FOV_M, 1.0, 3.0).expect("sensor");
+    let uav = DVec2::new(300.0 - 0.3 * 80.0, 300.0 - 80.0);
+    Cycle {
+        pf,
+        sensor,
+        region: region_at(uav, 1.2),
+        observation: Observation::Miss,
+        rng,
+    }
+}
+
+/// Nearly-constant-velocity particles after five detections.
 pub fn free_cycle() -> Cycle {
     let params = NcvParams::paper_figure_11();
     let mut target = NearlyConstantVelocity::new(params).expect("ncv");
@@ -229,9 +268,10 @@ pub fn describe(name: &str, base: &Cycle) {
     let max = scores.iter().copied().fold(0.0, f64::max);
     let est = c.pf.estimate();
     let (cell, nx, ny) = index.grid();
+    let cell = format!("{cell:.3}");
     eprintln!(
         "{name}: N = {}, M = {M}, spread {:.1} m, ESS {:.0}, candidate scores {min:.3}..{max:.3}, \
-         grid {nx} x {ny} of {cell:.2} m, same pick as brute force: {}",
+         grid {nx} x {ny} of {cell} m, same pick as brute force: {}",
         c.pf.len(),
         est.spread_m,
         est.ess,
@@ -240,10 +280,11 @@ pub fn describe(name: &str, base: &Cycle) {
 }
 
 /// The three scenarios, named.
-pub fn scenarios() -> [(&'static str, Cycle); 3] {
+pub fn scenarios() -> [(&'static str, Cycle); 4] {
     [
         ("road_tracking", road_cycle(false)),
         ("road_edge_of_view", road_cycle(true)),
+        ("road_junction_edge", junction_cycle()),
         ("free_space", free_cycle()),
     ]
 }
