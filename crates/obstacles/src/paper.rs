@@ -50,7 +50,8 @@ impl Default for PaperConfig {
 /// to the goal cannot beat the best complete path; the shortest complete path is returned.
 ///
 /// A path never goes around the same circle twice. Overlapping circles are handled as their
-/// union, as in [`crate::plan_exact`] (the paper assumes none overlap). The path is made of
+/// union, as in [`crate::plan_exact`] (the paper assumes none overlap): an arc that would run
+/// into an overlapping circle makes that circle the next obstacle to go around. The path is made of
 /// tangent segments, arcs and outward corners, all in free space, so it is never shorter than
 /// the exact planner's (the shortest path of all); it can be longer: the MEO order fixes the
 /// sequence of obstacles, and the path touches every MEO even when a straight leg past it
@@ -152,18 +153,23 @@ impl Search<'_> {
     ) -> [Option<Departure>; 2] {
         let p = self.p;
         let from = p.all[i];
-        let arc = directed_tangent(&from, dir, &p.all[to], side).and_then(|(q, t)| {
+        let arc = directed_tangent(&from, dir, &p.all[to], side).map(|(q, t)| {
             let angle = if from.radius > 0.0 {
                 arc_angle(from.center, point, q, dir)
             } else {
                 0.0
             };
-            p.arc_clear(i, point, angle, dir).then(|| Departure {
+            // An arc running into an overlapping circle is blocked by that circle: it is
+            // the one to go around next.
+            let blocker = p
+                .arc_blocker(i, point, angle, dir)
+                .or_else(|| p.first_blocker(q, t, i, to));
+            Departure {
                 depart: q,
                 arrive: t,
                 cost: from.radius * angle + q.distance(t),
-                blocker: p.first_blocker(q, t, i, to),
-            })
+                blocker,
+            }
         });
         let corner = (from.radius > 0.0)
             .then(|| directed_tangent(&Circle::new(point, 0.0), 1.0, &p.all[to], side))

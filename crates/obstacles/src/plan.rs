@@ -3,7 +3,7 @@
 
 use crate::error::PlanError;
 use crate::path::{Path, PathPiece};
-use crate::tangents::{TOL_M, arc_blocked_by, segment_blocked_by};
+use crate::tangents::{TOL_M, arc_blocked_by, arc_entry_angle, segment_blocked_by};
 use crate::{exact, paper};
 use glam::DVec2;
 use standoff_geometry::{Circle, circle_circle_intersections};
@@ -211,6 +211,21 @@ impl Problem {
         self.overlapping[i]
             .iter()
             .all(|&j| !arc_blocked_by(&self.all[i], from, angle, dir, &self.all[j]))
+    }
+
+    /// The overlapping circle that the arc of circle `i` (as in [`Problem::arc_clear`]) runs
+    /// into first, if any.
+    pub(crate) fn arc_blocker(&self, i: usize, from: DVec2, angle: f64, dir: f64) -> Option<usize> {
+        if i >= self.n || angle <= 0.0 {
+            return None;
+        }
+        self.overlapping[i]
+            .iter()
+            .filter_map(|&j| {
+                arc_entry_angle(&self.all[i], from, angle, dir, &self.all[j]).map(|a| (a, j))
+            })
+            .min_by(|x, y| x.0.total_cmp(&y.0))
+            .map(|(_, j)| j)
     }
 
     /// The plan for a path found from the (free) start to the (free) goal.

@@ -140,6 +140,41 @@ pub(crate) fn arc_blocked_by(
         .any(|&m| m - half < angle - eps && m + half > eps)
 }
 
+/// Turning angle along the arc (as in [`arc_blocked_by`]) at which it enters `other`, if it
+/// runs through it: `0` when it starts inside.
+pub(crate) fn arc_entry_angle(
+    circle: &Circle,
+    from: DVec2,
+    angle: f64,
+    dir: f64,
+    other: &Circle,
+) -> Option<f64> {
+    if !arc_blocked_by(circle, from, angle, dir, other) {
+        return None;
+    }
+    let (r, ro) = (circle.radius, other.radius - TOL_M);
+    let delta = other.center - circle.center;
+    let len = delta.length();
+    if len + r <= ro {
+        return Some(0.0);
+    }
+    let half = ((r * r + len * len - ro * ro) / (2.0 * r * len))
+        .clamp(-1.0, 1.0)
+        .acos();
+    let u = from - circle.center;
+    let mut mid = (dir * u.perp_dot(delta)).atan2(u.dot(delta));
+    if mid < 0.0 {
+        mid += TAU;
+    }
+    // The covered interval [mid - half, mid + half] (mod 2 pi) meets [0, angle]: where first?
+    let start = mid - half;
+    Some(if start <= 0.0 || mid + half >= TAU {
+        0.0
+    } else {
+        start
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -235,6 +270,19 @@ mod tests {
             0.4,
             epsilon = 1e-12
         );
+    }
+
+    #[test]
+    fn arc_entry_angle_is_where_the_arc_meets_the_other_disc() {
+        let c = Circle::new(DVec2::ZERO, 1.0);
+        let other = Circle::new(DVec2::new(0.0, 1.5), 1.0 + TOL_M);
+        // Law of cosines: the disc covers the bearings within acos((1 + 1.5^2 - 1) / 3) of north.
+        let half = 0.75f64.acos();
+        let a = arc_entry_angle(&c, DVec2::X, std::f64::consts::PI, 1.0, &other).unwrap();
+        assert_abs_diff_eq!(a, std::f64::consts::FRAC_PI_2 - half, epsilon = 1e-9);
+        assert!(arc_entry_angle(&c, DVec2::X, 0.2, 1.0, &other).is_none());
+        let north = DVec2::Y;
+        assert_eq!(arc_entry_angle(&c, north, 1.0, 1.0, &other), Some(0.0));
     }
 
     #[test]

@@ -49,6 +49,35 @@ fn fig15_layout_is_planned_around_as_a_union() {
     assert!(exact.path.length_m > start.distance(goal));
 }
 
+/// The paper's planner handles the overlapping inflated circles of Figure 15 itself (an arc
+/// blocked by an overlapping circle makes that circle the next MEO) for goals all round the
+/// group, from both of the paper's UAV start points: no fallback to the exact planner.
+#[test]
+fn fig15_paper_planner_needs_no_fallback() {
+    let field = fig15();
+    let margin = safety_margin_m(14.0, 30f64.to_radians(), 1.0);
+    for start in [DVec2::new(-160.0, -140.0), DVec2::new(500.0, 200.0)] {
+        for k in 0..24 {
+            let goal = DVec2::new(60.0, 70.0)
+                + DVec2::from_angle(k as f64 * std::f64::consts::TAU / 24.0) * 260.0;
+            let paper = field
+                .plan(
+                    &Planner::Paper(PaperConfig::default()),
+                    start,
+                    goal,
+                    0.0,
+                    margin,
+                )
+                .unwrap();
+            let exact = field
+                .plan(&Planner::Exact, start, goal, 0.0, margin)
+                .unwrap();
+            assert!(!paper.fallback_to_exact, "{start} -> {goal}");
+            assert!(exact.path.length_m <= paper.path.length_m + 1e-9);
+        }
+    }
+}
+
 /// A goal inside an obstacle (the target drove in) is moved to the boundary and flagged; a
 /// UAV inside one leaves it radially first.
 #[test]
