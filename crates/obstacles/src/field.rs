@@ -208,6 +208,15 @@ mod tests {
     }
 
     #[test]
+    fn field_and_plans_can_be_shared_across_threads() {
+        fn send_sync<T: Send + Sync + Clone + std::fmt::Debug>() {}
+        send_sync::<ObstacleField>();
+        send_sync::<Obstacle>();
+        send_sync::<Plan>();
+        send_sync::<Planner>();
+    }
+
+    #[test]
     fn planning_circles_are_inflated() {
         let field = ObstacleField::new(vec![Obstacle::circle(DVec2::ZERO, 1.0).unwrap()]);
         assert_eq!(field.planning_circles(0.0, 2.5)[0].radius, 3.5);
