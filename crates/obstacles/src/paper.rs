@@ -57,6 +57,10 @@ impl Default for PaperConfig {
 /// sequence of obstacles, and the path touches every MEO even when a straight leg past it
 /// to the next one would be shorter.
 ///
+/// Replanned every cycle in closed loop, its route can jump from one cycle to the next (the
+/// MEO sequence changes as the UAV moves), which is why the exact planner is the default; in
+/// random fields it is longer than the exact path in about 3 % of cases (mean ratio 1.0004).
+///
 /// Edge cases as [`crate::plan_exact`]. If the search finds no complete path within
 /// [`PaperConfig`]'s bounds (e.g. a maze where going around the MEO never clears the line to
 /// the goal), the exact planner's path is returned with `fallback_to_exact` set.
