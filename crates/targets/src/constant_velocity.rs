@@ -10,8 +10,9 @@ use crate::{TargetError, TargetModel, TargetState, validate};
 /// A target with constant velocity (paper section 5, figure 13: 5 m/s at pi/10, or 12 m/s
 /// due east, from the origin).
 ///
-/// The position is computed from the elapsed time, `pos0 + t * vel`, not accumulated, so it
-/// does not drift with many small steps.
+/// Each step is the paper's eq. 12, `m_t = m'_t + dt V_t cos beta`, `n_t = n'_t + dt V_t sin beta`
+/// (heading `beta`). The position is computed from the elapsed time, `pos0 + t * vel`, not
+/// accumulated, so it does not drift with many small steps.
 ///
 /// ```
 /// use glam::DVec2;

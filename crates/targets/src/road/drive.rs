@@ -11,6 +11,7 @@ pub const MAX_LANE_CHANGES_PER_ADVANCE: usize = 1_000_000;
 impl RoadNetwork {
     /// Whether the target at `pos` is stuck: at the end of a one-way lane whose end node has
     /// no other lane out (a one-way dead end, e.g. a one-way street cut by the map border).
+    /// A lane out of range is read as lane 0; a NaN offset is not at the end.
     pub fn is_stuck(&self, pos: &RoadPosition) -> bool {
         let lane = self.lane_of(pos);
         pos.offset_m >= lane.length_m

@@ -409,28 +409,31 @@ impl RoadNetwork {
         self.nodes[lane.from].lerp(self.nodes[lane.to], s)
     }
 
-    /// Unit driving direction at `pos` (the lane's direction).
+    /// Unit driving direction at `pos` (the lane's direction). A position from another
+    /// network (lane out of range) is read on lane 0, as in [`RoadNetwork::point`].
     pub fn direction(&self, pos: &RoadPosition) -> DVec2 {
         self.lane_of(pos).dir
     }
 
-    /// Index of the edge `pos` lies on.
+    /// Index of the edge `pos` lies on (lane 0's edge for a lane out of range).
     pub fn edge_of(&self, pos: &RoadPosition) -> usize {
         self.lane_of(pos).edge
     }
 
-    /// Start and end node of the lane of `pos`, in driving order.
+    /// Start and end node of the lane of `pos`, in driving order (lane 0's for a lane out
+    /// of range).
     pub fn lane_nodes(&self, pos: &RoadPosition) -> (usize, usize) {
         let lane = self.lane_of(pos);
         (lane.from, lane.to)
     }
 
-    /// Component index of the road `pos` lies on.
+    /// Component index of the road `pos` lies on (lane 0's for a lane out of range).
     pub fn component_of(&self, pos: &RoadPosition) -> usize {
         self.component[self.lane_of(pos).from]
     }
 
-    /// The same point driven the other way, `None` on a one-way edge.
+    /// The same point driven the other way, `None` on a one-way edge. A lane out of range
+    /// is read as lane 0 and an offset outside the lane is clamped onto it first.
     pub fn reverse(&self, pos: &RoadPosition) -> Option<RoadPosition> {
         let lane = self.lane_of(pos);
         let rev = lane.reverse?;

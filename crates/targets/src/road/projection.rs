@@ -76,6 +76,11 @@ impl LocalProjection {
     }
 
     /// Local metres of (`lon_deg`, `lat_deg`).
+    ///
+    /// Edges: the longitude difference is wrapped into [-180°, 180°), so any finite
+    /// longitude works; a latitude outside [-90°, 90°] is projected linearly (no error);
+    /// a non-finite coordinate gives a non-finite result (the GeoJSON loader checks every
+    /// coordinate before projecting it).
     pub fn to_local(&self, lon_deg: f64, lat_deg: f64) -> DVec2 {
         let dlon = (lon_deg - self.lon0_deg + 180.0).rem_euclid(360.0) - 180.0;
         DVec2::new(
@@ -85,7 +90,8 @@ impl LocalProjection {
     }
 
     /// (lon, lat) in degrees of local point `p` (the exact inverse of
-    /// [`LocalProjection::to_local`]; the longitude is not re-wrapped).
+    /// [`LocalProjection::to_local`]; the longitude is not re-wrapped, so far-away points
+    /// may give a longitude outside [-180°, 180°]). A non-finite `p` gives a non-finite result.
     pub fn to_lon_lat(&self, p: DVec2) -> (f64, f64) {
         (
             self.lon0_deg + p.x / self.m_per_deg_lon,

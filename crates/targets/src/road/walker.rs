@@ -43,18 +43,29 @@ impl RoadMotion {
     }
 
     /// A speed drawn uniformly in `[speed_min_m_s, speed_max_m_s]` (the paper's initial
-    /// speed distribution). Assumes validated fields.
+    /// speed distribution, section 3.3), m/s.
+    ///
+    /// Edges (fields that [`RoadMotion::validate`] would refuse; no panic, no NaN): when the
+    /// interval is empty, a single point, NaN or of infinite width, no number is drawn and
+    /// the result is `speed_min_m_s` if it is finite, else 0.
     pub fn sample_base_speed(&self, rng: &mut Pcg64) -> f64 {
-        if self.speed_max_m_s > self.speed_min_m_s {
-            rng.random_range(self.speed_min_m_s..=self.speed_max_m_s)
+        let (min, max) = (self.speed_min_m_s, self.speed_max_m_s);
+        if max > min && (max - min).is_finite() {
+            rng.random_range(min..=max)
+        } else if min.is_finite() {
+            min
         } else {
-            self.speed_min_m_s
+            0.0
         }
     }
 
-    /// The speed for one step: `base_speed_m_s` plus Gaussian noise of standard deviation
-    /// `speed_noise_std_m_s`, clamped to `[speed_min_m_s, speed_max_m_s]`. Assumes validated
-    /// fields; draws one normal only when the noise is positive.
+    /// The speed for one step, m/s: `base_speed_m_s` plus Gaussian noise of standard
+    /// deviation `speed_noise_std_m_s`, clamped to `[speed_min_m_s, speed_max_m_s]`. Draws
+    /// one normal only when the noise is positive (a NaN or negative deviation is no noise).
+    ///
+    /// Edges (no panic, no NaN): a NaN sum gives `speed_min_m_s`; with inconsistent limits
+    /// (`speed_min_m_s > speed_max_m_s`, which [`RoadMotion::validate`] refuses) the maximum
+    /// wins, and a NaN limit is ignored; if everything is NaN the result is 0.
     pub fn sample_step_speed(&self, base_speed_m_s: f64, rng: &mut Pcg64) -> f64 {
         let noise = if self.speed_noise_std_m_s > 0.0 {
             let z: f64 = rng.sample(StandardNormal);
@@ -62,7 +73,11 @@ impl RoadMotion {
         } else {
             0.0
         };
-        (base_speed_m_s + noise).clamp(self.speed_min_m_s, self.speed_max_m_s)
+        // Equal to `clamp(min, max)` for valid limits, but never panics.
+        let speed = (base_speed_m_s + noise)
+            .max(self.speed_min_m_s)
+            .min(self.speed_max_m_s);
+        if speed.is_nan() { 0.0 } else { speed }
     }
 }
 
@@ -273,6 +288,44 @@ mod tests {
             let v = m.sample_step_speed(base, &mut rng);
             assert!((2.0..=8.0).contains(&v));
         }
+    }
+
+    #[test]
+    fn unvalidated_motion_never_panics_or_gives_nan() {
+        let mut rng = Pcg64::seed_from_u64(6);
+        let odd = [
+            (f64::NAN, 5.0),
+            (5.0, f64::NAN),
+            (8.0, 2.0),
+            (-f64::MAX, f64::MAX),
+            (f64::NEG_INFINITY, 3.0),
+            (f64::NAN, f64::NAN),
+        ];
+        for (speed_min_m_s, speed_max_m_s) in odd {
+            for speed_noise_std_m_s in [f64::NAN, -1.0, f64::INFINITY, 1.0] {
+                let m = RoadMotion {
+                    speed_min_m_s,
+                    speed_max_m_s,
+                    speed_noise_std_m_s,
+                    ..motion()
+                };
+                let base = m.sample_base_speed(&mut rng);
+                assert!(!base.is_nan(), "{m:?}: base {base}");
+                for b in [base, f64::NAN, f64::INFINITY] {
+                    let v = m.sample_step_speed(b, &mut rng);
+                    assert!(!v.is_nan(), "{m:?}: step {v} from {b}");
+                }
+            }
+        }
+        // Inconsistent limits: the maximum wins, as documented.
+        let m = RoadMotion {
+            speed_min_m_s: 8.0,
+            speed_max_m_s: 2.0,
+            speed_noise_std_m_s: 0.0,
+            ..motion()
+        };
+        assert_eq!(m.sample_step_speed(5.0, &mut rng), 2.0);
+        assert_eq!(m.sample_base_speed(&mut rng), 8.0);
     }
 
     #[test]
