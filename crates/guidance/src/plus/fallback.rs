@@ -28,10 +28,12 @@ fn command_for(
     feasible: bool,
     mode: GuidanceMode,
 ) -> GuidanceCommand {
-    let heading_rad = if air_vel.length_squared() > 0.0 {
+    let heading_rad = if air_vel.is_finite() && air_vel != DVec2::ZERO {
         angle_of(air_vel)
-    } else {
+    } else if input.uav.heading_rad.is_finite() {
         wrap_angle(input.uav.heading_rad)
+    } else {
+        0.0
     };
     GuidanceCommand {
         heading_rad,
@@ -99,7 +101,16 @@ pub fn minimum_drift(input: &GuidanceInput) -> GuidanceCommand {
     let (lo, hi) = speed_band(&input.limits);
     let ahead = p + dt * d;
     let len = ahead.length();
-    let air = if len > hi * dt {
+    let air = if !len.is_finite() {
+        // Overflowing look-ahead: its direction, pre-scaled, at full speed.
+        let m = ahead.x.abs().max(ahead.y.abs());
+        let dir = if m.is_finite() && m > 0.0 {
+            (ahead / m).normalize_or_zero()
+        } else {
+            d.try_normalize().unwrap_or(DVec2::X)
+        };
+        -hi * dir
+    } else if len > hi * dt {
         -hi * ahead / len
     } else if len > 0.0 {
         let a = -ahead / dt;

@@ -5,8 +5,8 @@ use glam::DVec2;
 use proptest::prelude::*;
 use standoff_guidance::wind::solve_heading;
 use standoff_guidance::{
-    GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, TangentAim, Tvfg, UavLimits,
-    UavState,
+    GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, TangentAim, TlvfgPlus, Tvfg,
+    UavLimits, UavState,
 };
 
 fn direction() -> impl Strategy<Value = OrbitDirection> {
@@ -34,13 +34,14 @@ fn wild_vec() -> impl Strategy<Value = DVec2> {
     (wild(), wild()).prop_map(|(x, y)| DVec2::new(x, y))
 }
 
-fn laws(radius_m: f64, dir: OrbitDirection) -> [Box<dyn GuidanceLaw>; 5] {
+fn laws(radius_m: f64, dir: OrbitDirection) -> [Box<dyn GuidanceLaw>; 6] {
     [
         Box::new(Lvfg::new(radius_m, dir)),
         Box::new(Tvfg::new(radius_m, dir)),
         Box::new(Tvfg::new(radius_m, dir).with_aim(TangentAim::ChordMidpoint)),
         Box::new(TPlusLvfg::new(radius_m, dir)),
         Box::new(TPlusLvfg::new(radius_m, dir).with_aim(TangentAim::ChordMidpoint)),
+        Box::new(TlvfgPlus::new(radius_m, dir)),
     ]
 }
 
