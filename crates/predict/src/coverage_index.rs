@@ -177,6 +177,56 @@ fn interval_distances(v: f64, lo: f64, hi: f64) -> (f64, f64) {
     (near, (v - lo).max(hi - v))
 }
 
+/// The cells of one grid row against a disc: columns `lo..=hi` may meet it, and among them
+/// `inner = Some((a, b))` lie entirely inside it.
+struct RowRuns {
+    lo: usize,
+    hi: usize,
+    inner: Option<(usize, usize)>,
+}
+
+/// Classifies the cells of a row band `[y_lo, y_hi]` (already widened by the margin `e`) of
+/// a grid whose `cols` columns start at `x0` with pitch `1 / inv`, from the band's nearest
+/// and farthest distance to the centre; `None` when the disc misses the row. Cells count as
+/// inside only with their x-range widened by `e` and against `r2_in`, as meeting the disc
+/// with `hw_out` widened by `e` and against `r2_out` (see the module docs on exactness).
+#[inline]
+fn row_runs(
+    q: &Query,
+    e: f64,
+    y_lo: f64,
+    y_hi: f64,
+    x0: f64,
+    inv: f64,
+    cols: f64,
+) -> Option<RowRuns> {
+    let (dy_near, dy_far) = interval_distances(q.cy, y_lo, y_hi);
+    let dy_near2 = dy_near * dy_near;
+    if dy_near2 > q.r2_out {
+        return None;
+    }
+    let hw_out = (q.r2_out - dy_near2).sqrt() + e;
+    let col_lo = ((q.cx - hw_out - x0) * inv).floor();
+    let col_hi = ((q.cx + hw_out - x0) * inv).floor();
+    if col_hi < 0.0 || col_lo >= cols {
+        return None;
+    }
+    let lo = col_lo.max(0.0) as usize;
+    let hi = col_hi.min(cols - 1.0) as usize;
+    let dy_far2 = dy_far * dy_far;
+    let mut inner = None;
+    if dy_far2 < q.r2_in {
+        let hw_in = (q.r2_in - dy_far2).sqrt();
+        // Cells whose widened x-range lies inside [cx - hw_in, cx + hw_in].
+        let a = ((q.cx - hw_in + e - x0) * inv).ceil().max(lo as f64);
+        let b = (((q.cx + hw_in - e - x0) * inv).floor() - 1.0).min(hi as f64);
+        if a <= b {
+            inner = Some((a as usize, b as usize));
+        }
+    }
+    Some(RowRuns { lo, hi, inner })
+}
+
 /// Sum of the weights of the particles with `(p - c).length_squared() <= r * r`, by testing
 /// every particle (the N x M reference for [`CoverageIndex`]).
 ///
@@ -497,51 +547,23 @@ impl CoverageIndex {
         for j in j0..=j1 {
             let y_lo = oy + j as f64 * cell - e;
             let y_hi = oy + (j + 1) as f64 * cell + e;
-            let dy_near = if cy < y_lo {
-                y_lo - cy
-            } else if cy > y_hi {
-                cy - y_hi
-            } else {
-                0.0
+            let Some(runs) = row_runs(&q, e, y_lo, y_hi, ox, inv, nx) else {
+                continue;
             };
-            let dy_near2 = dy_near * dy_near;
-            if dy_near2 > r2_out {
-                continue;
-            }
-            let hw_out = (r2_out - dy_near2).sqrt() + e;
-            let col_lo = ((cx - hw_out - ox) * inv).floor();
-            let col_hi = ((cx + hw_out - ox) * inv).floor();
-            if col_hi < 0.0 || col_lo >= nx {
-                continue;
-            }
-            let i_lo = col_lo.max(0.0) as usize;
-            let i_hi = col_hi.min(nx - 1.0) as usize;
             let base = j * self.nx;
-            let start = self.cell_start[base + i_lo] as usize;
-            let end = self.cell_start[base + i_hi + 1] as usize;
-            if start == end {
+            if self.cell_start[base + runs.lo] == self.cell_start[base + runs.hi + 1] {
                 continue;
             }
-            let dy_far = (cy - y_lo).max(y_hi - cy);
-            let dy_far2 = dy_far * dy_far;
-            if dy_far2 < r2_in {
-                let hw_in = (r2_in - dy_far2).sqrt();
-                // Cells whose widened x-range lies inside [cx - hw_in, cx + hw_in].
-                let a = ((cx - hw_in + e - ox) * inv).ceil();
-                let b = ((cx + hw_in - e - ox) * inv).floor() - 1.0;
-                let a = a.max(i_lo as f64);
-                let b = b.min(i_hi as f64);
-                if a <= b {
-                    let (a, b) = (a as usize, b as usize);
+            match runs.inner {
+                Some((a, b)) => {
                     let in_start = self.cell_start[base + a] as usize;
                     let in_end = self.cell_start[base + b + 1] as usize;
                     sum += self.cum[in_end] - self.cum[in_start];
-                    sum += self.partial_cells(base + i_lo, base + a, &q);
-                    sum += self.partial_cells(base + b + 1, base + i_hi + 1, &q);
-                    continue;
+                    sum += self.partial_cells(base + runs.lo, base + a, &q);
+                    sum += self.partial_cells(base + b + 1, base + runs.hi + 1, &q);
                 }
+                None => sum += self.partial_cells(base + runs.lo, base + runs.hi + 1, &q),
             }
-            sum += self.partial_cells(base + i_lo, base + i_hi + 1, &q);
         }
         sum
     }
@@ -644,45 +666,29 @@ impl CoverageIndex {
     fn subgrid_weight(&self, g: &SubGrid, q: &Query) -> f64 {
         let e = self.margin_m;
         let inv = 1.0 / g.pitch;
-        let side = g.side as f64;
         let mut sum = 0.0;
         for sy in 0..g.side {
             let y_lo = g.y0 + sy as f64 * g.pitch - e;
             let y_hi = g.y0 + (sy + 1) as f64 * g.pitch + e;
-            let (dy_near, dy_far) = interval_distances(q.cy, y_lo, y_hi);
-            let dy_near2 = dy_near * dy_near;
-            if dy_near2 > q.r2_out {
+            let Some(runs) = row_runs(q, e, y_lo, y_hi, g.x0, inv, g.side as f64) else {
                 continue;
-            }
-            let hw_out = (q.r2_out - dy_near2).sqrt() + e;
-            let col_lo = ((q.cx - hw_out - g.x0) * inv).floor();
-            let col_hi = ((q.cx + hw_out - g.x0) * inv).floor();
-            if col_hi < 0.0 || col_lo >= side {
-                continue;
-            }
-            let i_lo = col_lo.max(0.0) as usize;
-            let i_hi = col_hi.min(side - 1.0) as usize;
+            };
             let row = g.first + sy * g.side;
-            let start = self.sub_start[row + i_lo] as usize;
-            let end = self.sub_start[row + i_hi + 1] as usize;
+            let start = self.sub_start[row + runs.lo] as usize;
+            let end = self.sub_start[row + runs.hi + 1] as usize;
             if start == end {
                 continue;
             }
-            let dy_far2 = dy_far * dy_far;
-            if dy_far2 < q.r2_in {
-                let hw_in = (q.r2_in - dy_far2).sqrt();
-                let a = ((q.cx - hw_in + e - g.x0) * inv).ceil().max(i_lo as f64);
-                let b = (((q.cx + hw_in - e - g.x0) * inv).floor() - 1.0).min(i_hi as f64);
-                if a <= b {
-                    let in_start = self.sub_start[row + a as usize] as usize;
-                    let in_end = self.sub_start[row + b as usize + 1] as usize;
+            match runs.inner {
+                Some((a, b)) => {
+                    let in_start = self.sub_start[row + a] as usize;
+                    let in_end = self.sub_start[row + b + 1] as usize;
                     sum += self.cum[in_end] - self.cum[in_start];
                     sum += self.exact(start, in_start, q.cx, q.cy, q.r2);
                     sum += self.exact(in_end, end, q.cx, q.cy, q.r2);
-                    continue;
                 }
+                None => sum += self.exact(start, end, q.cx, q.cy, q.r2),
             }
-            sum += self.exact(start, end, q.cx, q.cy, q.r2);
         }
         sum
     }
