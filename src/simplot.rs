@@ -2,7 +2,7 @@
 
 use standoff_sim::{LawKind, RunResult, Scenario};
 
-use crate::plot::trajectory::{TrajectoryPlot, UavTrack};
+use crate::plot::trajectory::{ObstacleShape, TrajectoryPlot, UavTrack};
 
 /// The paper's name of a guidance law (`LVFG`, `TVFG`, `T+LVFG`, ...).
 pub fn law_label(law: LawKind) -> &'static str {
@@ -60,7 +60,15 @@ pub fn trajectory_plot_titled(result: &RunResult, title: &str) -> TrajectoryPlot
             .collect(),
         target_m: plot.target_path.clone(),
         roads_m: plot.roads.clone(),
-        obstacles_m: Vec::new(),
+        obstacles_m: plot
+            .obstacles
+            .iter()
+            .map(|o| ObstacleShape {
+                outline_m: o.outline.clone(),
+                bounding_m: (o.bounding_circle.center, o.bounding_circle.radius),
+                appears_at_s: o.appears_at_s,
+            })
+            .collect(),
     }
 }
 
