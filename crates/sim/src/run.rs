@@ -10,6 +10,11 @@
 //! heading-then-move step ([`UavState::step`](standoff_guidance::UavState::step)). Then
 //! the target advances by `dt_s`.
 //!
+//! With obstacles, every planning cycle each UAV plans around the ones known by then and
+//! follows the plan instead of its law when the way to its goal, or the orbit just ahead,
+//! is blocked (the rules are in `docs/scenario-format.md`, section `[avoidance]`); the
+//! clearance of every flown segment enters `min_obstacle_clearance_m`.
+//!
 //! Without a predictor the reference is the true target (position and velocity). With
 //! one, while the particle estimate is inside the field of view, the law orbits the
 //! estimate (with its mean velocity) at the nominal speed; when the estimate is out of view
@@ -34,7 +39,7 @@ use crate::RunResult;
 use crate::avoid::{Aim, Avoider};
 use crate::metrics::MetricsAcc;
 use crate::plot::{ObstacleOutline, PlotData, UavPath};
-use crate::scenario::{LawKind, Scenario, UavConfig};
+use crate::scenario::{Flag, LawKind, Scenario, UavConfig};
 use crate::summary::{Summary, UavSummary};
 use crate::targets::build_target;
 use crate::tracking::{Steer, Tracker};
@@ -215,6 +220,7 @@ pub fn run(scenario: &Scenario) -> RunResult {
                     reference_pos,
                     track,
                     avoiding,
+                    mode: cmd.mode,
                 });
             }
             if k < sim.steps {
@@ -257,7 +263,11 @@ fn steered_command(
 ) -> (GuidanceCommand, DVec2) {
     match steer {
         Steer::Orbit { pos, vel } => {
-            uav.speed_m_s = cfg.start.speed_m_s;
+            // The paper's laws keep the speed they are given: give them the nominal one (a
+            // fly-to may have sped the UAV up). tlvfg-plus schedules its own airspeed.
+            if cfg.law != LawKind::TLvfgPlus {
+                uav.speed_m_s = cfg.start.speed_m_s;
+            }
             let input = GuidanceInput {
                 rel_pos: uav.pos - pos,
                 target_vel: vel,
@@ -330,6 +340,17 @@ impl TargetModel for Parked {
     fn advance(&mut self, _dt_s: f64, _rng: &mut Pcg64) {}
 }
 
+/// A UAV's validation flags plus [`Flag::OrbitInfeasible`] when its law left the requested
+/// orbit (a tlvfg-plus fallback).
+fn uav_flags(u: &UavRun<'_>) -> Vec<Flag> {
+    let mut flags = u.cfg.flags.clone();
+    if u.modes.total() > u.modes.nominal {
+        flags.push(Flag::OrbitInfeasible);
+    }
+    flags.sort();
+    flags
+}
+
 fn finish(
     scenario: &Scenario,
     mut warnings: Vec<String>,
@@ -347,10 +368,16 @@ fn finish(
             name: u.cfg.name.clone(),
             law: u.cfg.law.key().to_owned(),
             standoff_radius_m: u.cfg.standoff_radius_m,
-            flags: u.cfg.flags.clone(),
+            flags: uav_flags(u),
             metrics: u.acc.finish(),
         })
         .collect();
+    let mut flags: Vec<Flag> = uav_summaries
+        .iter()
+        .flat_map(|u| u.flags.iter().copied())
+        .collect();
+    flags.sort();
+    flags.dedup();
     let summary = Summary {
         name: scenario.name.clone(),
         steps: sim.steps,
@@ -358,7 +385,7 @@ fn finish(
         dt_s: sim.dt_s,
         seed: sim.seed,
         target_model: scenario.target.model_key().to_owned(),
-        flags: scenario.flags(),
+        flags,
         warnings,
         metrics: (uav_summaries.len() == 1).then(|| uav_summaries[0].metrics.clone()),
         uavs: uav_summaries,

@@ -61,6 +61,10 @@ pub enum Flag {
     /// The wind speed is at or above the UAV's maximum airspeed: the UAV cannot hold its
     /// position against the wind.
     WindAtOrAboveAirspeed,
+    /// Found while running: the law could not fly the requested orbit for some samples and
+    /// fell back (tlvfg-plus: adapted radius, station keeping or minimum drift; the summary's
+    /// warnings say what it did and for how long).
+    OrbitInfeasible,
 }
 
 impl Flag {
@@ -69,6 +73,7 @@ impl Flag {
         match self {
             Self::StandoffRadiusBelowTurnRadius => "standoff_radius_below_turn_radius",
             Self::WindAtOrAboveAirspeed => "wind_at_or_above_airspeed",
+            Self::OrbitInfeasible => "orbit_infeasible",
         }
     }
 }

@@ -3,6 +3,7 @@
 use std::fmt::Write as _;
 
 use glam::DVec2;
+use standoff_guidance::GuidanceMode;
 
 use crate::RunResult;
 
@@ -53,6 +54,8 @@ pub struct UavSample {
     pub track: Option<TrackSample>,
     /// The UAV follows a planned path around obstacles instead of its law.
     pub avoiding: bool,
+    /// What the law reported doing ([`GuidanceMode::Nominal`] for the paper's laws).
+    pub mode: GuidanceMode,
 }
 
 /// One sample of a run: the time, the target and every UAV.
@@ -86,7 +89,8 @@ fn num(out: &mut String, v: f64) {
 /// uav{i}_cmd_heading_deg, uav{i}_feasible, uav{i}_ref_x_m, uav{i}_ref_y_m`; with a
 /// predictor also `uav{i}_est_x_m, uav{i}_est_y_m, uav{i}_est_spread_m, uav{i}_dest_x_m,
 /// uav{i}_dest_y_m, uav{i}_searching` (the destination fields are empty before the first
-/// plan); with obstacles also `uav{i}_avoiding`. Numbers have 6 decimals, flags are
+/// plan); with obstacles also `uav{i}_avoiding`; when a UAV flies `tlvfg-plus` also
+/// `uav{i}_mode` (`nominal`, `radius-adapted`, `station-keeping`, `minimum-drift`). Numbers have 6 decimals, flags are
 /// `0`/`1`, line ends are `\n`. Deterministic: the same result gives the same bytes.
 pub fn trajectory_csv(result: &RunResult) -> String {
     let n_uavs = result.trajectory.first().map_or(0, |s| s.uavs.len());
@@ -95,6 +99,7 @@ pub fn trajectory_csv(result: &RunResult) -> String {
         .first()
         .is_some_and(|s| s.uavs.iter().any(|u| u.track.is_some()));
     let obstacles = !result.plot.obstacles.is_empty();
+    let modes = result.summary.uavs.iter().any(|u| u.law == "tlvfg-plus");
     let mut out = String::with_capacity(64 + result.trajectory.len() * (48 + 110 * n_uavs));
     out.push_str("t_s,target_x_m,target_y_m,target_vx_m_s,target_vy_m_s");
     for i in 0..n_uavs {
@@ -127,6 +132,9 @@ pub fn trajectory_csv(result: &RunResult) -> String {
         }
         if obstacles {
             let _ = write!(out, ",uav{i}_avoiding");
+        }
+        if modes {
+            let _ = write!(out, ",uav{i}_mode");
         }
     }
     out.push('\n');
@@ -182,6 +190,10 @@ pub fn trajectory_csv(result: &RunResult) -> String {
             }
             if obstacles {
                 out.push_str(if u.avoiding { ",1" } else { ",0" });
+            }
+            if modes {
+                out.push(',');
+                out.push_str(u.mode.key());
             }
         }
         out.push('\n');

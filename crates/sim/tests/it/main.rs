@@ -5,6 +5,7 @@ mod common;
 mod determinism;
 mod predictor;
 mod prop3;
+mod random_scenarios;
 mod scenarios;
 mod sweep;
 mod validation;

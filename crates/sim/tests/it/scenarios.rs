@@ -177,3 +177,47 @@ fn the_orbit_through_an_obstacle_is_left_and_rejoined() {
         "{near_orbit} samples on the orbit"
     );
 }
+
+#[test]
+fn tlvfg_plus_fallbacks_are_flagged_and_recorded() {
+    let text = r#"
+[sim]
+dt_s = 1.0
+duration_s = 300.0
+[wind]
+speed_m_s = 13.0
+toward_deg = -45.0
+[target]
+model = "stationary"
+position_m = [0.0, 0.0]
+[[uavs]]
+law = "tlvfg-plus"
+position_m = [100.0, 100.0]
+relative_heading_deg = 180.0
+speed_m_s = 14.0
+speed_min_m_s = 10.0
+speed_max_m_s = 20.0
+turn_rate_max_deg_s = 30.0
+standoff_radius_m = 30.0
+"#;
+    let s = standoff_sim::parse_scenario(text, Path::new("plus.toml")).unwrap();
+    let r = standoff_sim::run(&s);
+    // No 30 m orbit can be flown in a 13 m/s wind with 30 deg/s: the law falls back.
+    assert!(
+        r.summary.flags.contains(&Flag::OrbitInfeasible),
+        "{:?}",
+        r.summary
+    );
+    assert!(r.summary.uavs[0].flags.contains(&Flag::OrbitInfeasible));
+    assert!(
+        r.summary.warnings.iter().any(|w| w.contains("uav0")),
+        "{:?}",
+        r.summary.warnings
+    );
+    let csv = standoff_sim::trajectory_csv(&r);
+    assert!(csv.lines().next().unwrap().ends_with(",uav0_mode"));
+    assert!(csv.lines().skip(1).any(|l| !l.ends_with(",nominal")));
+    // The paper's laws never fall back.
+    let r = run("fig12-wind13");
+    assert!(!r.summary.flags.contains(&Flag::OrbitInfeasible));
+}
