@@ -341,3 +341,46 @@ fn planner_choice_equals_brute_force_choice() {
         }
     }
 }
+
+#[test]
+fn planner_skips_the_index_when_every_view_holds_the_whole_cloud() {
+    let net = street_grid(4, 100.0);
+    let mut rng = Pcg64::seed_from_u64(7);
+    let mut pf = ParticlePredictor::road(
+        net,
+        motion(),
+        &prior(DVec2::new(150.0, 100.0), 2.0),
+        &config(2000),
+        &mut rng,
+    )
+    .unwrap();
+    pf.predict(1.0, &mut rng);
+    let limits = ReachLimits {
+        speed_min_m_s: 10.0,
+        speed_max_m_s: 14.0,
+        turn_rate_max_rad_s: 0.5,
+        min_turn_radius_m: None,
+    };
+    let uav = DVec2::new(140.0, 80.0);
+    let region =
+        ReachableRegion::new(uav, 0.5, limits, 1.0, ReachableModel::HeadingThenMove).unwrap();
+    let mut planner = Planner::new();
+    let chosen = planner.plan(&pf, &region, 100, 80.0, &mut rng).unwrap();
+    assert!(
+        planner.index().is_empty(),
+        "the index should not have been built"
+    );
+    assert_eq!(chosen.score, 1.0);
+    // All candidates tie at 1: eq. 20 picks the one nearest the UAV.
+    let nearest = planner
+        .candidates()
+        .iter()
+        .map(|c| (*c - uav).length())
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!(chosen.distance_m, nearest);
+    let brute = choose_destination(planner.candidates(), uav, |c| {
+        brute_force_weight_within(pf.positions(), pf.weights(), c, 80.0)
+    })
+    .unwrap();
+    assert_eq!(chosen.index, brute.index);
+}
