@@ -22,7 +22,8 @@
 //! `a_dot = s_dot t_hat - (s^2 / R) e_r` (constant drift).
 //!
 //! **(P5)** Working out the cross products (`t_hat x e_r = -sigma`, `d x t_hat = sigma d_n`):
-//! `theta_dot = sigma [ (s^2 / R) (s - d_t) - s_dot d_n ] / ((s - d_t)^2 + d_n^2)`.
+//! `theta_dot = sigma [ (s^2 / R) (s - d_t) - s_dot d_n ] / ((s - d_t)^2 + d_n^2)`
+//! ([`orbit::heading_rate_rad_s`]).
 //!
 //! **(P6) Constant relative speed** (`s_dot = 0`, `s > |d| = D`): `theta_dot` is largest at
 //! the downwind point (`t_hat = d / D`, where `|a| = s - D` is smallest and `a` is along

@@ -46,6 +46,45 @@ pub(crate) fn schedule_at(
     (s > 0.0 && s.is_finite()).then_some((v, s))
 }
 
+/// Heading rate needed on the relative orbit (eq. P5):
+/// `theta_dot = sigma [ (s^2 / R) (s - d_t) - s_dot d_n ] / ((s - d_t)^2 + d_n^2)`,
+/// at the point `p = R e_r` whose orbit tangent is `t_hat = sigma e_r^perp`, for relative
+/// speed `s`, its rate `s_dot` and constant drift `d` (`d_t = d . t_hat`, `d_n = d . e_r`).
+///
+/// Edges: zero when the air velocity `s t_hat - d` is zero (no heading defined) or the
+/// radius is not positive; non-finite input gives 0.
+///
+/// ```
+/// use glam::DVec2;
+/// use standoff_guidance::OrbitDirection;
+/// use standoff_guidance::plus::orbit::heading_rate_rad_s;
+/// // Calm air: the heading turns with the orbit, s / R.
+/// let w = heading_rate_rad_s(30.0, DVec2::X, 15.0, 0.0, DVec2::ZERO, OrbitDirection::Ccw);
+/// assert!((w - 0.5).abs() < 1e-12);
+/// ```
+pub fn heading_rate_rad_s(
+    radius_m: f64,
+    rel_pos_dir: DVec2,
+    rel_speed_m_s: f64,
+    rel_accel_m_s2: f64,
+    drift_vel: DVec2,
+    direction: OrbitDirection,
+) -> f64 {
+    let sigma = direction.sign();
+    let e_r = rel_pos_dir.normalize_or_zero();
+    let t_hat = sigma * e_r.perp();
+    let (s, s_dot, d) = (rel_speed_m_s, rel_accel_m_s2, drift_vel);
+    let d_t = d.dot(t_hat);
+    let d_n = d.dot(e_r);
+    let den = (s - d_t) * (s - d_t) + d_n * d_n;
+    let w = sigma * ((s * s / radius_m) * (s - d_t) - s_dot * d_n) / den;
+    if radius_m > 0.0 && den > 0.0 && w.is_finite() {
+        w
+    } else {
+        0.0
+    }
+}
+
 /// Feasibility ratio of the relative orbit of radius 1 m (eq. P8): the largest, over the
 /// orbit, of the heading rate the orbit needs (eq. P4-P5, by central differences over
 /// 240 phases, one of them exactly downwind) divided by the turn-rate limit at the
@@ -249,6 +288,31 @@ mod tests {
             speed_max_m_s: 20.0,
             turn_rate_max_rad_s: 30f64.to_radians(),
             min_turn_radius_m: None,
+        }
+    }
+
+    #[test]
+    fn p5_matches_the_heading_of_a_flown_relative_circle() {
+        // s(phi) = 14 + 3 sin(phi), drift (2, -4), R = 40: integrate phi and compare the
+        // closed form with the numerical derivative of the air-velocity heading.
+        let (r, d) = (40.0, DVec2::new(2.0, -4.0));
+        for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
+            let sigma = dir.sign();
+            let speed = |phi: f64| 14.0 + 3.0 * phi.sin();
+            let heading = |phi: f64| {
+                let t_hat = sigma * DVec2::from_angle(phi).perp();
+                angle_of(speed(phi) * t_hat - d)
+            };
+            for k in 0..12 {
+                let phi = 0.5 * k as f64;
+                let s = speed(phi);
+                let phi_dot = sigma * s / r;
+                let s_dot = 3.0 * phi.cos() * phi_dot;
+                let h = 1e-6;
+                let numeric = wrap_angle(heading(phi + h) - heading(phi - h)) / (2.0 * h) * phi_dot;
+                let closed = heading_rate_rad_s(r, DVec2::from_angle(phi), s, s_dot, d, dir);
+                assert_abs_diff_eq!(closed, numeric, epsilon = 1e-6);
+            }
         }
     }
 
