@@ -61,8 +61,9 @@ pub fn circular_segment_area(radius_m: f64, angle_rad: f64) -> f64 {
 /// `acos` in [0, pi], `s_1` alone is the lens area in every partial-overlap case; the
 /// second branches (`1 - s_2 / (pi R_t^2)` in eq. 15 and `R_c^2 / R_t^2 + s_2 / (pi R_t^2)` in
 /// eq. 16) agree with it only if the angle of the smaller circle is read as `2 pi - theta`
-/// (the non-reflex angle). Evaluated with the printed formulas they are wrong; the unit test
-/// `paper_second_branch_needs_reflex_complement` shows it.
+/// (the non-reflex angle). Evaluated with the printed formulas they are wrong; the unit tests
+/// `paper_second_branch_needs_reflex_complement` (eq. 15) and
+/// `paper_eq16_second_branch_needs_reflex_complement` (eq. 16) show it.
 ///
 /// Edge cases (exact values, continuous with the partial-overlap formula):
 /// - `d >= r_a + r_b` (apart or externally touching): exactly `0`.
