@@ -159,14 +159,48 @@ impl TlvfgPlus {
         self.direction
     }
 
-    /// The plan for this input's drift and limits ([`plan_orbit`]).
+    /// The plan for this input's drift and limits ([`plan_orbit`]), with hysteresis by
+    /// position near the hold/orbit boundary below `v_min`: where the hold's excursion
+    /// and the adapted orbit's excess radius are within a factor 1.25 of each other, the
+    /// law keeps to the pattern the UAV is nearer (range nearer the adapted radius: orbit;
+    /// nearer the standoff radius: hold), so a drift that wanders about the boundary (a
+    /// noisy target) does not flip the mode every sample.
     pub fn plan(&self, input: &GuidanceInput) -> OrbitPlan {
-        plan_orbit(
+        let plan = plan_orbit(
             self.radius_m,
             self.direction,
             input.wind_vel - input.target_vel,
             &input.limits,
-        )
+        );
+        let excess = plan.min_radius_m - self.radius_m;
+        let hold = plan.hold_excursion_m;
+        let close_call = hold > 0.0 && hold.is_finite() && excess.is_finite() && {
+            let ratio = hold / excess;
+            (0.8..=1.25).contains(&ratio)
+        };
+        if !close_call {
+            return plan;
+        }
+        let r = input.rel_pos.length();
+        if !r.is_finite() {
+            return plan;
+        }
+        let orbit_nearer = (r - plan.min_radius_m).abs() < (r - self.radius_m).abs();
+        if orbit_nearer {
+            OrbitPlan {
+                mode: GuidanceMode::RadiusAdapted {
+                    radius_m: plan.min_radius_m,
+                },
+                radius_m: plan.min_radius_m,
+                ..plan
+            }
+        } else {
+            OrbitPlan {
+                mode: GuidanceMode::StationKeeping,
+                radius_m: self.radius_m,
+                ..plan
+            }
+        }
     }
 
     /// Orbit (requested or adapted radius): T+LVFG with the chord-midpoint aim (P13) at
@@ -287,6 +321,43 @@ mod tests {
             mode(DVec2::ZERO, DVec2::new(0.0, 22.0)),
             GuidanceMode::MinimumDrift
         );
+    }
+
+    #[test]
+    fn near_the_hold_orbit_boundary_the_mode_follows_the_position() {
+        let law = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+        // Find a target speed where hold excursion and orbit excess nearly balance.
+        let limits = input(DVec2::ZERO, DVec2::ZERO, DVec2::ZERO).limits;
+        let speed = (0..400)
+            .map(|k| 5.0 + 0.01 * k as f64)
+            .find(|v| {
+                let p = plan_orbit(30.0, OrbitDirection::Ccw, DVec2::new(-v, 0.0), &limits);
+                let ratio = p.hold_excursion_m / (p.min_radius_m - 30.0);
+                (0.95..1.05).contains(&ratio)
+            })
+            .expect("boundary in 5-9 m/s");
+        let tv = DVec2::new(speed, 0.0);
+        let plan0 = plan_orbit(30.0, OrbitDirection::Ccw, -tv, &limits);
+        let on_station = law.command(&input(DVec2::new(30.5, 0.0), tv, DVec2::ZERO));
+        let on_orbit = law.command(&input(DVec2::new(plan0.min_radius_m, 0.0), tv, DVec2::ZERO));
+        assert_eq!(on_station.mode, GuidanceMode::StationKeeping);
+        assert!(
+            matches!(on_orbit.mode, GuidanceMode::RadiusAdapted { .. }),
+            "{:?}",
+            on_orbit.mode
+        );
+        // Either choice is kept while the target speed wanders by +-0.05 m/s.
+        for dv in [-0.05, 0.05] {
+            let tv2 = DVec2::new(speed + dv, 0.0);
+            let a = law.command(&input(DVec2::new(30.5, 0.0), tv2, DVec2::ZERO));
+            let b = law.command(&input(
+                DVec2::new(plan0.min_radius_m, 0.0),
+                tv2,
+                DVec2::ZERO,
+            ));
+            assert_eq!(a.mode, GuidanceMode::StationKeeping);
+            assert!(matches!(b.mode, GuidanceMode::RadiusAdapted { .. }));
+        }
     }
 
     #[test]

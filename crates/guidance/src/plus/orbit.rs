@@ -191,6 +191,10 @@ pub struct OrbitPlan {
     /// Smallest feasible radius with that schedule (m, [`orbit_turn_ratio`]); `+inf`
     /// when no forward orbit can be flown.
     pub min_radius_m: f64,
+    /// Estimated excursion of a station hold (m, eq. P10): 0 when the drift is within the
+    /// airspeed band, `(v_min - |d|) pi / w_lim(v_min)` below it, `+inf` when not
+    /// computed (nominal orbit, or drift above the band).
+    pub hold_excursion_m: f64,
 }
 
 /// Plans the orbit for drift `drift_vel = wind - target_vel` (eq. P8, P10-P11):
@@ -227,6 +231,7 @@ pub fn plan_orbit(
         radius_m: radius,
         rel_speed_m_s: 0.0,
         min_radius_m: f64::INFINITY,
+        hold_excursion_m: f64::INFINITY,
     };
     if dd > hi || hi == 0.0 {
         return no_orbit(GuidanceMode::MinimumDrift);
@@ -245,6 +250,7 @@ pub fn plan_orbit(
                 radius_m: radius,
                 rel_speed_m_s: s0,
                 min_radius_m: r_min,
+                hold_excursion_m: f64::INFINITY,
             };
         }
         if best.is_none_or(|(r, _)| r_min < r) {
@@ -254,8 +260,16 @@ pub fn plan_orbit(
             break;
         }
     }
+    let (best_r, best_s0) = best.unwrap_or((f64::INFINITY, 0.0));
+    let hold = |hold_excursion_m| OrbitPlan {
+        mode: GuidanceMode::StationKeeping,
+        radius_m: radius,
+        rel_speed_m_s: best_s0,
+        min_radius_m: best_r,
+        hold_excursion_m,
+    };
     if dd >= lo {
-        return no_orbit(GuidanceMode::StationKeeping);
+        return hold(0.0);
     }
     // Below v_min the hold cannot be exact: the relative speed is at least v_min - D, and
     // each turn-around (half a turn, pi / w) carries the UAV about (v_min - D) pi / w off
@@ -264,7 +278,7 @@ pub fn plan_orbit(
     let hold_excursion = (lo - dd) * std::f64::consts::PI / w_lo;
     let adapted_excess = best.map_or(f64::INFINITY, |(r, _)| r - radius);
     if hold_excursion.is_finite() && hold_excursion < adapted_excess {
-        return no_orbit(GuidanceMode::StationKeeping);
+        return hold(hold_excursion);
     }
     match best {
         Some((r_min, s0)) if r_min.is_finite() => OrbitPlan {
@@ -272,6 +286,7 @@ pub fn plan_orbit(
             radius_m: r_min,
             rel_speed_m_s: s0,
             min_radius_m: r_min,
+            hold_excursion_m: hold_excursion,
         },
         _ => no_orbit(GuidanceMode::MinimumDrift),
     }
