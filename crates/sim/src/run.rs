@@ -16,9 +16,9 @@
 //! clearance of every flown segment enters `min_obstacle_clearance_m`.
 //!
 //! Without a predictor the reference is the true target (position and velocity). With
-//! one, while the particle estimate is inside the field of view, the law orbits the
-//! estimate (with its mean velocity) at the nominal speed; when the estimate is out of view
-//! the UAV flies straight to the destination of the last planning cycle at its maximum
+//! one, while the particle estimate is inside the field of view and the cloud is
+//! concentrated, the law orbits the estimate (with its mean velocity) at the nominal speed;
+//! otherwise the UAV flies straight to the destination of the last planning cycle at its maximum
 //! speed (the reachable point whose field of view holds the most particle weight at the
 //! end of the cycle: eq. 19, ties by eq. 20).
 //!

@@ -9,12 +9,13 @@
 //! of the cycle** (when the UAV gets there), and keeps the best.
 //!
 //! Steering: while the particle estimate (weighted mean) is inside the UAV's field of view
-//! the target is being tracked, and the UAV's guidance law **orbits the estimate** at the
-//! standoff radius with the estimate's mean velocity as the target velocity (the paper's
-//! desired state: on the standoff circle about the estimated target). When the estimate is
-//! out of view the UAV is searching and **flies straight to the destination** (the
-//! reachable point most likely to see the target) at its maximum airspeed, the heading
-//! solved from the wind triangle. While orbiting, the law flies at the nominal speed
+//! and the cloud is concentrated (spread at most half the field-of-view radius), the target
+//! is being tracked, and the UAV's guidance law **orbits the estimate** at the standoff
+//! radius with the estimate's mean velocity as the target velocity (the paper's desired
+//! state: on the standoff circle about the estimated target). Otherwise (estimate out of
+//! view, or a cloud so wide that its mean may lie between two roads) the UAV is searching
+//! and **flies straight to the destination** (the reachable point most likely to see the
+//! target) at its maximum airspeed, the heading solved from the wind triangle. While orbiting, the law flies at the nominal speed
 //! (`speed_m_s` of the UAV).
 
 use glam::DVec2;
@@ -28,6 +29,10 @@ use standoff_predict::{
 use standoff_targets::TargetState;
 
 use crate::scenario::{ParticleMotion, PredictorSettings, SimSettings, TargetSpec, UavConfig};
+
+/// The UAV orbits the estimate only while the particle spread is at most this share of the
+/// field-of-view radius (a concentrated cloud); otherwise it flies to the destination.
+pub(crate) const TRACKING_SPREAD_SHARE: f64 = 0.5;
 
 /// What the guidance does this sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -179,11 +184,13 @@ impl Tracker {
             pos: self.estimate.mean,
             vel: self.estimate.mean_vel,
         };
+        // A wide cloud's mean is no target to orbit (it may lie between two roads): track
+        // only a concentrated estimate.
+        let concentrated =
+            self.estimate.spread_m <= TRACKING_SPREAD_SHARE * self.sensor.fov_radius_m;
         match steering_mode(self.estimate.mean, uav_pos, self.sensor.fov_radius_m) {
-            SteeringMode::OrbitDestination => orbit,
-            SteeringMode::FlyToDestination => {
-                self.destination.map_or(orbit, |d| Steer::FlyTo(d.pos))
-            }
+            SteeringMode::OrbitDestination if concentrated => orbit,
+            _ => self.destination.map_or(orbit, |d| Steer::FlyTo(d.pos)),
         }
     }
 
