@@ -86,9 +86,12 @@
 //! # Modes
 //! Each command reports its [`GuidanceMode`]: `Nominal` (requested orbit),
 //! `RadiusAdapted { radius_m }` (P8: smallest feasible orbit), `StationKeeping` (P10),
-//! `MinimumDrift` (P11). The regime follows the drift continuously: the station is on the
-//! circle the orbit would fly, and at `D = v_max` station keeping and minimum drift
-//! coincide (`a = -d` at `v_max`).
+//! `MinimumDrift` (P11). The mode is chosen from the drift and the limits each sample
+//! ([`TlvfgPlus::plan`]; the position only breaks near-ties below `v_min`, as
+//! hysteresis). Within a mode the command is continuous in the state; where the mode
+//! changes it can jump (e.g. requested orbit to adapted radius as the drift grows). At
+//! `D = v_max` station keeping and minimum drift coincide (`a = -d` at `v_max`), and the
+//! station lies on the circle the orbit would fly.
 //! [`report::ModeTally`] counts the modes of a run and words the summary sentence.
 //!
 //! # Not done
