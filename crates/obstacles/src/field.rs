@@ -48,6 +48,10 @@ impl ObstacleField {
     /// Bounding circles of the obstacles known at `t_s` (appeared at or before it), in input
     /// order: what the UAV plans with at that time (before inflation).
     ///
+    /// Edge cases: a NaN `t_s` is no time, so no obstacle is known then (empty, see
+    /// [`Obstacle::is_known_at`]); `+inf` gives every obstacle, `-inf` those known from the
+    /// start. An empty field gives no circle.
+    ///
     /// ```
     /// use standoff_obstacles::{Obstacle, ObstacleField};
     /// use glam::DVec2;
@@ -57,6 +61,8 @@ impl ObstacleField {
     /// ]);
     /// assert_eq!(field.known_at(0.0).len(), 1);
     /// assert_eq!(field.known_at(10.0).len(), 2);
+    /// assert!(field.known_at(f64::NAN).is_empty());
+    /// assert_eq!(field.known_at(f64::INFINITY).len(), 2);
     /// ```
     pub fn known_at(&self, t_s: f64) -> Vec<Circle> {
         self.obstacles

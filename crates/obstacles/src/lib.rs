@@ -67,6 +67,9 @@
 //! assert!((course.length() - 1.0).abs() < 1e-12);
 //! ```
 
+// Doctests fail on warnings too (an unused import in an example is a review finding).
+#![doc(test(attr(deny(warnings))))]
+
 mod error;
 mod exact;
 mod field;

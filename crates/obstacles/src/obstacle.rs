@@ -50,6 +50,9 @@ fn finite_point(
 }
 
 impl Obstacle {
+    /// The most points [`Obstacle::outline`] returns.
+    pub const MAX_OUTLINE_POINTS: usize = 1_000_000;
+
     /// A circular no-fly zone (its own bounding circle), known from the start.
     ///
     /// Errors: non-finite centre or radius, radius `<= 0`.
@@ -180,6 +183,21 @@ impl Obstacle {
     }
 
     /// Whether the obstacle is known at time `t_s` (`appears_at_s <= t_s`).
+    ///
+    /// Edge cases: a NaN `t_s` is no time at all, so nothing is known then (`false`, for
+    /// every obstacle); `t_s = +inf` knows every obstacle, `-inf` only those known from the
+    /// start (`appears_at_s = -inf`).
+    ///
+    /// ```
+    /// use standoff_obstacles::Obstacle;
+    /// use glam::DVec2;
+    /// let o = Obstacle::circle(DVec2::ZERO, 5.0).unwrap();
+    /// assert!(o.is_known_at(f64::NEG_INFINITY));
+    /// assert!(!o.is_known_at(f64::NAN));
+    /// let later = o.appearing_at(30.0).unwrap();
+    /// assert!(!later.is_known_at(f64::NEG_INFINITY));
+    /// assert!(later.is_known_at(f64::INFINITY));
+    /// ```
     pub fn is_known_at(&self, t_s: f64) -> bool {
         self.appears_at_s <= t_s
     }
@@ -269,9 +287,20 @@ impl Obstacle {
 
     /// Boundary points of the shape, counter-clockwise, for plotting: the vertices of a
     /// polygon or rectangle; `n` points on a circle; for other shapes (capsules included) `n`
-    /// points found by projecting a circle of directions onto the shape. `n` is at least 8.
+    /// points found by projecting a circle of directions onto the shape.
+    ///
+    /// `n` is clamped to `8..=`[`Obstacle::MAX_OUTLINE_POINTS`] (1 000 000, as
+    /// [`crate::Path::sample`]), so a huge `n` cannot allocate without bound.
+    ///
+    /// ```
+    /// use standoff_obstacles::Obstacle;
+    /// use glam::DVec2;
+    /// let o = Obstacle::circle(DVec2::ZERO, 5.0).unwrap();
+    /// assert_eq!(o.outline(0).len(), 8);
+    /// assert_eq!(o.outline(100).len(), 100);
+    /// ```
     pub fn outline(&self, n: usize) -> Vec<DVec2> {
-        let n = n.max(8);
+        let n = n.clamp(8, Self::MAX_OUTLINE_POINTS);
         if let Some(poly) = self.shape.as_convex_polygon() {
             return poly
                 .points()
@@ -401,5 +430,14 @@ mod tests {
             -1.0,
             epsilon = 1e-12
         );
+    }
+
+    #[test]
+    fn outline_point_count_is_capped() {
+        let cap = Obstacle::capsule(DVec2::ZERO, DVec2::new(10.0, 0.0), 2.0).unwrap();
+        assert_eq!(cap.outline(3).len(), 8);
+        let pts = cap.outline(usize::MAX);
+        assert_eq!(pts.len(), Obstacle::MAX_OUTLINE_POINTS);
+        assert!(pts.iter().all(|p| p.is_finite()));
     }
 }

@@ -55,15 +55,28 @@ pub enum Planner {
 }
 
 impl Planner {
-    /// Plans from `start` to `goal` around `circles` with this planner.
+    /// Plans from `start` to `goal` around `circles` with this planner: [`crate::plan_exact`]
+    /// or [`crate::plan_paper`] (edge cases as theirs: start or goal inside a circle, start ==
+    /// goal, an enclosed goal all give a defined [`Plan`], see its fields).
+    ///
+    /// # Errors
+    ///
+    /// - [`PlanError::NonFinitePoint`] when `start` or `goal` has a NaN or infinite
+    ///   coordinate.
+    /// - [`PlanError::NonFiniteCircle`] when a circle has a NaN or infinite centre coordinate
+    ///   or radius (a negative radius is a point, as [`Circle::effective_radius`] reads it).
     ///
     /// ```
-    /// use standoff_obstacles::Planner;
-    /// use standoff_geometry::{Circle, circle_circle_intersections};
+    /// use standoff_obstacles::{PlanError, Planner};
+    /// use standoff_geometry::Circle;
     /// use glam::DVec2;
     /// let circles = [Circle::new(DVec2::new(50.0, 0.0), 10.0)];
     /// let plan = Planner::default().plan(DVec2::ZERO, DVec2::new(100.0, 0.0), &circles).unwrap();
     /// assert!(plan.path.length_m > 100.0);
+    /// assert!(matches!(
+    ///     Planner::default().plan(DVec2::NAN, DVec2::ZERO, &circles),
+    ///     Err(PlanError::NonFinitePoint { what: "start", .. })
+    /// ));
     /// ```
     pub fn plan(&self, start: DVec2, goal: DVec2, circles: &[Circle]) -> Result<Plan, PlanError> {
         match self {
