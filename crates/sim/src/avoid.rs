@@ -2,7 +2,9 @@
 //! path around the no-fly zones (paper section 4, standoff-obstacles).
 //!
 //! Every planning cycle each UAV takes the bounding circles of the obstacles known at that
-//! time, inflated by its safety margin, and picks a **goal**:
+//! time, inflated by its safety margin as seen from the UAV
+//! ([`standoff_obstacles::ObstacleField::planning_circles_from`]: a margin the UAV is already
+//! in shrinks to pass through it, the margin is a buffer, not a wall), and picks a **goal**:
 //!
 //! - flying to a destination (predictor, estimate out of view): the destination;
 //! - orbiting a point `c` at radius `R`: where its law is heading, the tangent point of the
@@ -78,7 +80,11 @@ impl Avoider {
         aim: Aim,
     ) {
         self.following = None;
-        let circles = obstacles.field.planning_circles(t_s, self.margin_m);
+        // As seen from the UAV: a margin it has been carried into shrinks to pass through it,
+        // so it keeps planning tangentially instead of being sent radially out.
+        let circles = obstacles
+            .field
+            .planning_circles_from(uav_pos, t_s, self.margin_m);
         if circles.is_empty() {
             return;
         }
