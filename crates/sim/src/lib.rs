@@ -93,7 +93,10 @@ pub use metrics::Metrics;
 pub use output::write_outputs_atomic;
 pub use plot::{ObstacleOutline, PlotData, UavPath};
 pub use run::run;
-pub use scenario::{Flag, LawKind, MetricsSettings, Scenario, SimSettings, TargetSpec, UavConfig};
+pub use scenario::{
+    Flag, LawKind, MetricsSettings, ObstacleSettings, ParticleMotion, PredictorSettings, Scenario,
+    SimSettings, TargetSpec, UavConfig,
+};
 pub use summary::{Summary, UavSummary, summary_json};
 pub use trajectory::{Sample, TrackSample, UavSample, trajectory_csv};
 pub use validate::{load_scenario, parse_scenario};
