@@ -221,3 +221,46 @@ standoff_radius_m = 30.0
     let r = run("fig12-wind13");
     assert!(!r.summary.flags.contains(&Flag::OrbitInfeasible));
 }
+
+#[test]
+fn a_target_inside_an_obstacle_is_watched_from_outside() {
+    let text = r#"
+[sim]
+dt_s = 1.0
+duration_s = 300.0
+[target]
+model = "stationary"
+position_m = [0.0, 0.0]
+[[uavs]]
+law = "tlvfg"
+position_m = [300.0, 100.0]
+heading_deg = 180.0
+speed_m_s = 14.0
+turn_rate_max_deg_s = 30.0
+standoff_radius_m = 30.0
+fov_radius_m = 150.0
+[[obstacles]]
+shape = "circle"
+center_m = [0.0, 0.0]
+radius_m = 20.0
+"#;
+    let s = standoff_sim::parse_scenario(text, Path::new("inside.toml")).unwrap();
+    assert!(
+        s.warnings
+            .iter()
+            .any(|w| w.starts_with("target: the target starts inside an obstacle")),
+        "{:?}",
+        s.warnings
+    );
+    let r = standoff_sim::run(&s);
+    let m = r.summary.metrics.as_ref().unwrap();
+    // The inflated obstacle covers the whole 30 m orbit: the UAV stays outside it, and
+    // close enough to keep the target in its (wide) field of view.
+    assert!(m.min_obstacle_clearance_m.unwrap() >= 0.0, "{m:?}");
+    assert!(m.fov_fraction.unwrap() > 0.5, "{m:?}");
+    let late = &r.trajectory[r.trajectory.len() / 2..];
+    assert!(
+        late.iter().all(|s| s.uavs[0].range_m < 150.0),
+        "target lost"
+    );
+}
