@@ -53,6 +53,22 @@ impl Obstacle {
     /// The most points [`Obstacle::outline`] returns.
     pub const MAX_OUTLINE_POINTS: usize = 1_000_000;
 
+    /// Largest coordinate magnitude (m) handed to parry's distance queries; beyond it the
+    /// bounding circle stands in for the shape (see [`Obstacle::signed_distance_to_segment`]).
+    /// Far beyond any scenario, and far enough below `f64::MAX` that parry's products and
+    /// sums cannot overflow.
+    pub const PARRY_SAFE_M: f64 = 1e150;
+
+    /// Whether `points` and the bounding circle's extent are all within [`Self::PARRY_SAFE_M`].
+    fn parry_safe(&self, points: &[DVec2]) -> bool {
+        let c = self.bounding;
+        let extent = c.center.abs().max_element() + c.radius;
+        extent <= Self::PARRY_SAFE_M
+            && points
+                .iter()
+                .all(|p| p.abs().max_element() <= Self::PARRY_SAFE_M)
+    }
+
     /// A circular no-fly zone (its own bounding circle), known from the start.
     ///
     /// Errors: non-finite centre or radius, radius `<= 0`.
@@ -72,7 +88,11 @@ impl Obstacle {
 
     /// A convex no-fly zone: the convex hull of `points` (world coordinates, m).
     ///
-    /// Errors: a non-finite coordinate, or fewer than 3 points not all on one line.
+    /// Errors: a non-finite coordinate, or fewer than 3 points not all on one line
+    /// ([`ObstacleError::DegeneratePolygon`]). The hull is computed overflow- and
+    /// underflow-safe (scaled by a power of two); a hull whose edge normals or area cannot be
+    /// computed in `f64` at its real size (sizes near `1e-154` m and below, or so large that
+    /// its area or bounding circle overflows) is also rejected, never a panic.
     ///
     /// ```
     /// use standoff_obstacles::Obstacle;
@@ -90,10 +110,13 @@ impl Obstacle {
         let degenerate = ObstacleError::DegeneratePolygon {
             count: points.len(),
         };
-        if points.len() < 3 {
+        // Our own hull: parry's asserts or indexes out of bounds on identical, tiny or
+        // nearly collinear points.
+        let hull = convex_hull_ccw(points);
+        if hull.len() < 3 {
             return Err(degenerate);
         }
-        let shape = SharedShape::convex_hull(points).ok_or(degenerate.clone())?;
+        let shape = SharedShape::convex_polyline(hull).ok_or(degenerate.clone())?;
         let area = shape
             .as_convex_polygon()
             .map(|poly| {
@@ -220,6 +243,9 @@ impl Obstacle {
 
     /// Signed distance (m) from point `p` to the shape: positive outside, negative inside
     /// (minus the distance to the boundary), zero on it. A non-finite `p` gives `+inf`.
+    /// Beyond [`Obstacle::PARRY_SAFE_M`] (a coordinate of `p` or of the bounding circle's
+    /// extent), where parry's arithmetic could overflow, the bounding circle is used
+    /// (conservative: never more than the true distance), computed overflow-safe.
     ///
     /// ```
     /// use standoff_obstacles::Obstacle;
@@ -231,6 +257,9 @@ impl Obstacle {
     pub fn signed_distance_to_point(&self, p: DVec2) -> f64 {
         if !p.is_finite() {
             return f64::INFINITY;
+        }
+        if !self.parry_safe(&[p]) {
+            return circle_segment_signed(&self.bounding, p, p);
         }
         let proj = self.shape.project_point(&self.pose, p, false);
         let d = proj.point.distance(p);
@@ -249,7 +278,11 @@ impl Obstacle {
     ///
     /// A zero-length segment is the point `a` ([`Obstacle::signed_distance_to_point`]). A
     /// non-finite endpoint gives `+inf` (such a segment is nowhere). If parry does not support
-    /// the shape pair (or returns NaN), the bounding circle is used, which is conservative.
+    /// the shape pair (or returns NaN), the bounding circle is used, which is conservative; so
+    /// it is beyond [`Obstacle::PARRY_SAFE_M`] (an endpoint coordinate or the bounding
+    /// circle's extent), where parry's arithmetic could overflow or panic. Never NaN: the
+    /// bounding-circle clearance is computed scaled, and is `±inf` only when the true value
+    /// exceeds `f64::MAX`.
     ///
     /// ```
     /// use standoff_obstacles::Obstacle;
@@ -263,6 +296,9 @@ impl Obstacle {
     pub fn signed_distance_to_segment(&self, a: DVec2, b: DVec2) -> f64 {
         if !(a.is_finite() && b.is_finite()) {
             return f64::INFINITY;
+        }
+        if !self.parry_safe(&[a, b]) {
+            return circle_segment_signed(&self.bounding, a, b);
         }
         if a.distance_squared(b) <= 1e-24 {
             return self.signed_distance_to_point(a);
@@ -287,7 +323,10 @@ impl Obstacle {
 
     /// Boundary points of the shape, counter-clockwise, for plotting: the vertices of a
     /// polygon or rectangle; `n` points on a circle; for other shapes (capsules included) `n`
-    /// points found by projecting a circle of directions onto the shape.
+    /// points found by projecting a circle of directions onto the shape. Where a projection
+    /// cannot be done (shapes beyond [`Obstacle::PARRY_SAFE_M`], where the arithmetic could
+    /// overflow) or fails, the point is taken on the bounding circle instead, so no point is
+    /// NaN.
     ///
     /// `n` is clamped to `8..=`[`Obstacle::MAX_OUTLINE_POINTS`] (1 000 000, as
     /// [`crate::Path::sample`]), so a huge `n` cannot allocate without bound.
@@ -316,21 +355,101 @@ impl Obstacle {
                 .collect();
         }
         let c = self.bounding;
+        let is_ball = self.shape.as_ball().is_some();
         (0..n)
             .map(|i| {
                 let dir = DVec2::from_angle(std::f64::consts::TAU * i as f64 / n as f64);
+                let on_circle = c.center + dir * c.radius;
+                if is_ball {
+                    return on_circle;
+                }
                 let far = c.center + dir * (2.0 * c.radius + 1.0);
-                self.shape.project_point(&self.pose, far, true).point
+                if !self.parry_safe(&[far]) {
+                    return on_circle; // parry asserts on a non-finite projection
+                }
+                let p = self.shape.project_point(&self.pose, far, true).point;
+                if p.is_nan() { on_circle } else { p }
             })
             .collect()
     }
 }
 
-/// Signed distance of a segment from a disc: closest-point distance minus the radius.
+/// The convex hull of finite `points`, counter-clockwise, without repeated or collinear
+/// vertices (Andrew's monotone chain). Orientation tests run on the points divided by a power
+/// of two near the largest coordinate (exact), so they neither overflow nor underflow; the
+/// returned vertices are the input points themselves. Fewer than 3 vertices when the points
+/// are all on one line.
+fn convex_hull_ccw(points: &[DVec2]) -> Vec<DVec2> {
+    let s = points
+        .iter()
+        .map(|p| p.abs().max_element())
+        .fold(0.0, f64::max);
+    if !(s > 0.0 && s.is_finite()) {
+        return Vec::new(); // all at the origin (or non-finite input)
+    }
+    let scale = if s >= f64::MIN_POSITIVE {
+        f64::from_bits(s.to_bits() & 0x7ff0_0000_0000_0000)
+    } else {
+        f64::from_bits(1)
+    };
+    let mut pts: Vec<(DVec2, DVec2)> = points.iter().map(|p| (*p / scale, *p)).collect();
+    pts.sort_by(|a, b| a.0.x.total_cmp(&b.0.x).then(a.0.y.total_cmp(&b.0.y)));
+    pts.dedup_by(|a, b| a.0 == b.0);
+    if pts.len() < 3 {
+        return Vec::new();
+    }
+    let cross = |o: DVec2, a: DVec2, b: DVec2| (a - o).perp_dot(b - o);
+    // One chain (lower for increasing x, upper for decreasing), keeping left turns only.
+    let chain = |iter: &mut dyn Iterator<Item = (DVec2, DVec2)>| {
+        let mut h: Vec<(DVec2, DVec2)> = Vec::new();
+        for p in iter {
+            while h.len() >= 2 && cross(h[h.len() - 2].0, h[h.len() - 1].0, p.0) <= 0.0 {
+                h.pop();
+            }
+            h.push(p);
+        }
+        h.pop(); // the last point starts the other chain
+        h
+    };
+    let mut hull = chain(&mut pts.iter().copied());
+    hull.extend(chain(&mut pts.iter().rev().copied()));
+    hull.into_iter().map(|(_, world)| world).collect()
+}
+
+/// Signed distance of a segment from a disc: closest-point distance minus the radius (a
+/// zero-length segment is a point). Overflow-safe: computed after dividing every coordinate
+/// by a power of two near the largest (exact), so never NaN for finite input; `±inf` only
+/// when the true value exceeds `f64::MAX`.
 fn circle_segment_signed(c: &Circle, a: DVec2, b: DVec2) -> f64 {
+    let r = c.effective_radius();
+    let s = [a, b, c.center]
+        .iter()
+        .map(|p| p.abs().max_element())
+        .fold(r, f64::max);
+    if !s.is_finite() {
+        return if r == f64::INFINITY {
+            f64::NEG_INFINITY
+        } else {
+            f64::INFINITY
+        };
+    }
+    if s <= 0.0 {
+        return 0.0; // everything at the origin: on the (point) circle
+    }
+    let scale = if s >= f64::MIN_POSITIVE {
+        f64::from_bits(s.to_bits() & 0x7ff0_0000_0000_0000)
+    } else {
+        f64::from_bits(1)
+    };
+    let (a, b, center, r) = (a / scale, b / scale, c.center / scale, r / scale);
     let ab = b - a;
-    let t = ((c.center - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
-    (a + ab * t).distance(c.center) - c.radius
+    let len2 = ab.length_squared();
+    let t = if len2 > 0.0 {
+        ((center - a).dot(ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    ((a + ab * t).distance(center) - r) * scale
 }
 
 #[cfg(test)]
@@ -439,5 +558,77 @@ mod tests {
         let pts = cap.outline(usize::MAX);
         assert_eq!(pts.len(), Obstacle::MAX_OUTLINE_POINTS);
         assert!(pts.iter().all(|p| p.is_finite()));
+    }
+
+    #[test]
+    fn huge_coordinates_give_no_panic_and_no_nan() {
+        // parry's GJK panics on a segment spanning +-f64::MAX (found by tests/it/no_nan.rs).
+        let c = DVec2::new(f64::MAX, -303.0562327023996);
+        let p = DVec2::new(3.1204570812378285, 834.3848498567207);
+        let o = Obstacle::rectangle(c, p, 8.848315792469666e201).unwrap();
+        let (a, b) = (DVec2::new(f64::MAX, 0.0), DVec2::new(-f64::MAX, 0.0));
+        let d = o.signed_distance_to_segment(a, b);
+        assert!(!d.is_nan() && d <= 0.0, "the segment runs through it: {d}");
+        // Far from an ordinary obstacle: the bounding circle, exact for a disc.
+        let disc = Obstacle::circle(DVec2::ZERO, 1.0).unwrap();
+        let d =
+            disc.signed_distance_to_segment(DVec2::new(-1e300, 1e300), DVec2::new(1e300, 1e300));
+        assert_abs_diff_eq!(d / 1e300, 1.0, epsilon = 1e-12);
+        assert_abs_diff_eq!(
+            disc.signed_distance_to_point(DVec2::new(3e200, 4e200)) / 5e200,
+            1.0,
+            epsilon = 1e-12
+        );
+        // Identical polygon points used to trip parry's hull assertion.
+        assert!(matches!(
+            Obstacle::convex_polygon(&[DVec2::ZERO; 3]),
+            Err(ObstacleError::DegeneratePolygon { count: 3 })
+        ));
+        let big = [
+            DVec2::splat(f64::MAX),
+            DVec2::splat(-f64::MAX),
+            DVec2::new(f64::MAX, -f64::MAX),
+        ];
+        assert!(Obstacle::convex_polygon(&big).is_err()); // bounding circle too large
+        // A ball of radius f64::MAX: its outline is its circle, not NaN.
+        let huge = Obstacle::circle(DVec2::ZERO, f64::MAX).unwrap();
+        assert!(huge.outline(16).iter().all(|p| p.is_finite()));
+        // A point-like capsule of radius f64::MAX: parry asserted projecting onto it.
+        let huge = Obstacle::capsule(DVec2::ZERO, DVec2::ZERO, f64::MAX).unwrap();
+        assert!(huge.outline(16).iter().all(|p| p.is_finite()));
+    }
+
+    #[test]
+    fn polygon_hull_is_robust() {
+        // Interior, repeated and collinear points are not vertices.
+        let pts = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(1.0, 0.0),
+            DVec2::new(2.0, 0.0),
+            DVec2::new(2.0, 2.0),
+            DVec2::new(1.0, 1.0),
+            DVec2::new(0.0, 2.0),
+            DVec2::new(2.0, 2.0),
+        ];
+        let o = Obstacle::convex_polygon(&pts).unwrap();
+        let v = o.outline(8);
+        assert_eq!(v.len(), 4);
+        let area: f64 = (0..4).map(|i| v[i].perp_dot(v[(i + 1) % 4])).sum::<f64>() / 2.0;
+        assert_abs_diff_eq!(area, 4.0, epsilon = 1e-12); // counter-clockwise
+        // Tiny points (found by tests/it/no_nan.rs: parry's hull indexed out of bounds).
+        let tiny = [
+            DVec2::ZERO,
+            DVec2::new(3.896349574146582e-223, 0.0),
+            DVec2::new(0.0, 9.32088005888073e-309),
+        ];
+        assert!(Obstacle::convex_polygon(&tiny).is_err());
+        // Small but representable: accepted, and the hull is exact.
+        let small = [
+            DVec2::ZERO,
+            DVec2::new(1e-100, 0.0),
+            DVec2::new(0.0, 1e-100),
+        ];
+        let o = Obstacle::convex_polygon(&small).unwrap();
+        assert_eq!(o.outline(8).len(), 3);
     }
 }

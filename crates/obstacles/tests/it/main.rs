@@ -2,5 +2,6 @@
 
 mod closed_loop;
 mod common;
+mod no_nan;
 mod properties;
 mod scenarios;

@@ -1,0 +1,116 @@
+//! Totality over the whole finite range: no public function of the crate panics or returns
+//! NaN for any finite input, tiny, huge (near `f64::MAX`) and ordinary values mixed.
+
+use glam::DVec2;
+use proptest::prelude::*;
+use standoff_geometry::Circle;
+use standoff_obstacles::{
+    Obstacle, ObstacleField, PaperConfig, Plan, enclosing_circle, merge_overlapping, plan_exact,
+    plan_paper,
+};
+
+/// Any finite f64 (normal, subnormal or zero, either sign, `±f64::MAX` included), mixed with
+/// ordinary values so that shapes also overlap and block paths.
+fn any_finite() -> impl Strategy<Value = f64> {
+    use proptest::num::f64::{NEGATIVE, NORMAL, POSITIVE, SUBNORMAL, ZERO};
+    prop_oneof![
+        (POSITIVE | NEGATIVE | NORMAL | SUBNORMAL | ZERO),
+        -1.0e3..1.0e3f64,
+        Just(0.0),
+        Just(f64::MAX),
+        Just(-f64::MAX),
+    ]
+}
+
+fn any_point() -> impl Strategy<Value = DVec2> {
+    (any_finite(), any_finite()).prop_map(|(x, y)| DVec2::new(x, y))
+}
+
+/// A circle with any finite centre and radius, negative radii included (struct literal, so
+/// the raw radius is what the functions see).
+fn any_circle() -> impl Strategy<Value = Circle> {
+    (any_point(), any_finite()).prop_map(|(center, radius)| Circle { center, radius })
+}
+
+/// Every obstacle constructor with the same finite numbers; the ones that accept them.
+fn obstacles(c: DVec2, p: DVec2, q: DVec2, r: f64, angle: f64) -> Vec<Obstacle> {
+    let built = [
+        Obstacle::circle(c, r),
+        Obstacle::rectangle(c, p, angle),
+        Obstacle::capsule(p, q, r),
+        Obstacle::convex_polygon(&[c, p, q]),
+        Obstacle::convex_polygon(&[c, p, q, c + DVec2::new(r, angle)]),
+    ];
+    built
+        .into_iter()
+        .filter_map(Result::ok)
+        .map(|o| o.appearing_at(angle).unwrap())
+        .collect()
+}
+
+fn check_plan(plan: &Plan) -> Result<(), TestCaseError> {
+    prop_assert!(!plan.path.length_m.is_nan());
+    prop_assert!(!plan.goal.is_nan());
+    for piece in &plan.path.pieces {
+        prop_assert!(!piece.start().is_nan() && !piece.end().is_nan());
+        prop_assert!(!piece.length_m().is_nan());
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(crate::common::config(500))]
+
+    #[test]
+    fn obstacles_and_clearances_are_never_nan(
+        c in any_point(), p in any_point(), q in any_point(),
+        r in any_finite(), angle in any_finite(),
+        a in any_point(), b in any_point(), t in any_finite(),
+    ) {
+        let obs = obstacles(c, p, q, r, angle);
+        for o in &obs {
+            let bc = o.bounding_circle();
+            prop_assert!(bc.center.is_finite() && bc.radius.is_finite() && bc.radius > 0.0);
+            prop_assert!(!o.signed_distance_to_point(a).is_nan(), "{o:?} at {a}");
+            prop_assert!(!o.signed_distance_to_segment(a, b).is_nan(), "{o:?} {a} {b}");
+            prop_assert!(o.outline(16).iter().all(|v| !v.is_nan()), "{o:?}");
+        }
+        let field = ObstacleField::new(obs);
+        prop_assert!(!field.segment_clearance_m(a, b, t).is_nan());
+        prop_assert!(!field.point_clearance_m(a, t).is_nan());
+        for k in field.planning_circles_from(a, t, r) {
+            prop_assert!(!k.center.is_nan() && !k.radius.is_nan());
+        }
+    }
+
+    #[test]
+    fn enclosing_and_merging_are_never_nan(
+        circles in prop::collection::vec(any_circle(), 0..8),
+    ) {
+        for w in circles.windows(2) {
+            let e = enclosing_circle(&w[0], &w[1]);
+            prop_assert!(e.is_some(), "finite centres give a circle");
+            let e = e.unwrap();
+            prop_assert!(e.center.is_finite() && !e.radius.is_nan() && e.radius >= 0.0, "{w:?} -> {e:?}");
+        }
+        let merged = merge_overlapping(&circles);
+        prop_assert!(merged.len() <= circles.len());
+        prop_assert!(!circles.is_empty() || merged.is_empty());
+        for m in &merged {
+            prop_assert!(m.center.is_finite() && !m.radius.is_nan() && m.radius >= 0.0, "{m:?}");
+        }
+    }
+
+    #[test]
+    fn planners_are_never_nan(
+        circles in prop::collection::vec(any_circle(), 0..6),
+        start in any_point(), goal in any_point(),
+    ) {
+        let cfg = PaperConfig { max_expansions: 2_000, ..PaperConfig::default() };
+        let exact = plan_exact(start, goal, &circles);
+        let paper = plan_paper(start, goal, &circles, &cfg);
+        prop_assert!(exact.is_ok() && paper.is_ok(), "finite input is accepted");
+        check_plan(&exact.unwrap())?;
+        check_plan(&paper.unwrap())?;
+    }
+}
