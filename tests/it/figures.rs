@@ -112,6 +112,8 @@ fn figures_writes_every_file_with_the_library_numbers() {
             }
         }
     }
+    // Every figure has its scenarios, and stderr is no terminal here: no warning, no bar.
+    assert!(stderr(&out).is_empty(), "stderr: {}", stderr(&out));
     let report = stdout(&out);
     assert!(report.contains("mean LVFG/TVFG ratio"), "{report}");
 

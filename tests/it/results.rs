@@ -159,6 +159,30 @@ fn fig14_table() -> String {
     t
 }
 
+/// The measured table of fig15 (obstacle avoidance): clearance of the flown path.
+fn fig15_table() -> String {
+    let mut t = String::from(
+        "| scenario | law | min_obstacle_clearance_m | standoff_rms_m | asb_m | fov_fraction | time_to_orbit_s |\n\
+         | --- | --- | ---: | ---: | ---: | ---: | ---: |\n",
+    );
+    for file in scenarios("fig15") {
+        let v = run_json(&file);
+        let name = v["name"].as_str().unwrap_or("?").to_owned();
+        for block in uav_blocks(&v) {
+            t.push_str(&format!(
+                "| {name} | {} | {} | {} | {} | {} | {} |\n",
+                block["law"].as_str().unwrap_or("?"),
+                fmt(metric(block, "min_obstacle_clearance_m")),
+                fmt(metric(block, "standoff_rms_m")),
+                fmt(metric(block, "asb_m")),
+                fmt(metric(block, "fov_fraction")),
+                fmt(metric(block, "time_to_orbit_s")),
+            ));
+        }
+    }
+    t
+}
+
 /// The fig06/fig07 numbers of the figures' CSVs, as written by `standoff figures`.
 fn fig06_07_table() -> String {
     let dir = tempfile::tempdir().unwrap();
@@ -231,6 +255,9 @@ fn results_md_holds_the_measured_numbers() {
         }
     }
     if let Err(e) = check_block(&mut doc, "fig14", &fig14_table()) {
+        errors.push(e);
+    }
+    if let Err(e) = check_block(&mut doc, "fig15", &fig15_table()) {
         errors.push(e);
     }
     if let Err(e) = check_block(&mut doc, "fig06-fig07", &fig06_07_table()) {
