@@ -1,5 +1,5 @@
 //! Determinism: every shipped scenario gives byte-identical trajectory.csv and summary.json
-//! with RAYON_NUM_THREADS=1 and =2, and across two runs.
+//! with RAYON_NUM_THREADS=1 and =2 (two runs on one thread count are the cli tests').
 
 use std::fs;
 
@@ -13,7 +13,7 @@ fn every_scenario_is_byte_identical_on_one_and_two_threads() {
     for scenario in files {
         let stem = scenario.file_stem().unwrap().to_string_lossy().into_owned();
         let mut outputs = Vec::new();
-        for (run, threads) in ["1", "2", "2"].into_iter().enumerate() {
+        for (run, threads) in ["1", "2"].into_iter().enumerate() {
             let out = dir.path().join(format!("{stem}-{run}"));
             let r = standoff_env(
                 &["run", &arg(&scenario), "--out", &arg(&out)],
@@ -25,16 +25,15 @@ fn every_scenario_is_byte_identical_on_one_and_two_threads() {
                     .map(|f| fs::read(out.join(f)).unwrap_or_else(|e| panic!("{stem}/{f}: {e}"))),
             );
         }
-        for f in 0..2 {
-            assert!(!outputs[0][f].is_empty(), "{stem}: empty output");
-            assert!(
-                outputs[0][f] == outputs[1][f],
-                "{stem}: file {f} differs, 1 vs 2 threads"
-            );
-            assert!(
-                outputs[1][f] == outputs[2][f],
-                "{stem}: file {f} differs between runs"
-            );
+        let [one, two] = &outputs[..] else {
+            unreachable!("two runs")
+        };
+        for (name, (a, b)) in ["trajectory.csv", "summary.json"]
+            .iter()
+            .zip(one.iter().zip(two))
+        {
+            assert!(!a.is_empty(), "{stem}: empty {name}");
+            assert!(a == b, "{stem}: {name} differs, 1 vs 2 threads");
         }
     }
 }

@@ -1,5 +1,6 @@
-//! Criterion bench: a Monte Carlo sweep of 64 runs of the 600-step benchmark scenario on
-//! 1 and 2 threads (rayon pools of that size); the speed-up is the ratio of the two.
+//! Criterion bench: a Monte Carlo sweep ([`standoff_sim::sweep::run_sweep`]) of 64 runs
+//! (64 seeds) of the 600-step benchmark scenario on 1 and 2 threads (rayon pools of that
+//! size); the speed-up is the ratio of the two.
 
 // criterion_group!/criterion_main! generate undocumented items.
 #![allow(missing_docs)]
@@ -8,15 +9,15 @@ use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use rayon::prelude::*;
 use standoff_benches::scenario_toml;
+use standoff_sim::sweep::{Shard, plan_sweep, run_sweep};
 
 const RUNS: u64 = 64;
 
 fn bench_sweep(c: &mut Criterion) {
     let text = scenario_toml("tlvfg", 600, RUNS, false);
-    let scenario = standoff_sim::parse_scenario(&text, Path::new("bench.toml"))
-        .expect("the bench scenario is valid");
+    let plan = plan_sweep(&text, Path::new("bench.toml")).expect("the bench sweep is valid");
+    assert_eq!(plan.total_runs(), RUNS);
     let mut group = c.benchmark_group("sweep_64x600");
     group.throughput(Throughput::Elements(RUNS));
     group.sample_size(20);
@@ -26,17 +27,7 @@ fn bench_sweep(c: &mut Criterion) {
             .build()
             .expect("a rayon pool");
         group.bench_function(format!("threads_{threads}"), |b| {
-            b.iter(|| {
-                pool.install(|| {
-                    (0..RUNS)
-                        .into_par_iter()
-                        .map(|seed| {
-                            let s = black_box(&scenario).clone().with_seed(seed);
-                            standoff_sim::run(&s).summary.steps
-                        })
-                        .sum::<u64>()
-                })
-            })
+            b.iter(|| pool.install(|| run_sweep(black_box(&plan), Shard::WHOLE, &|| {}).len()))
         });
     }
     group.finish();
