@@ -177,6 +177,27 @@ fn interval_distances(v: f64, lo: f64, hi: f64) -> (f64, f64) {
     (near, (v - lo).max(hi - v))
 }
 
+/// `x.floor()` without the libm call that baseline x86-64 makes of it (no SSE4.1 rounding
+/// instruction): exact for `|x| < 2^63`, saturating beyond (the callers clamp the result to
+/// the grid anyway), NaN for NaN.
+#[inline]
+fn floor_fast(x: f64) -> f64 {
+    let t = x as i64 as f64;
+    if x.is_nan() {
+        x
+    } else if t > x {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
+/// `x.ceil()` in the manner of [`floor_fast`].
+#[inline]
+fn ceil_fast(x: f64) -> f64 {
+    -floor_fast(-x)
+}
+
 /// The cells of one grid row against a disc: columns `lo..=hi` may meet it, and among them
 /// `inner = Some((a, b))` lie entirely inside it.
 struct RowRuns {
@@ -206,8 +227,8 @@ fn row_runs(
         return None;
     }
     let hw_out = (q.r2_out - dy_near2).sqrt() + e;
-    let col_lo = ((q.cx - hw_out - x0) * inv).floor();
-    let col_hi = ((q.cx + hw_out - x0) * inv).floor();
+    let col_lo = floor_fast((q.cx - hw_out - x0) * inv);
+    let col_hi = floor_fast((q.cx + hw_out - x0) * inv);
     if col_hi < 0.0 || col_lo >= cols {
         return None;
     }
@@ -218,8 +239,8 @@ fn row_runs(
     if dy_far2 < q.r2_in {
         let hw_in = (q.r2_in - dy_far2).sqrt();
         // Cells whose widened x-range lies inside [cx - hw_in, cx + hw_in].
-        let a = ((q.cx - hw_in + e - x0) * inv).ceil().max(lo as f64);
-        let b = (((q.cx + hw_in - e - x0) * inv).floor() - 1.0).min(hi as f64);
+        let a = ceil_fast((q.cx - hw_in + e - x0) * inv).max(lo as f64);
+        let b = (floor_fast((q.cx + hw_in - e - x0) * inv) - 1.0).min(hi as f64);
         if a <= b {
             inner = Some((a as usize, b as usize));
         }
@@ -528,8 +549,8 @@ impl CoverageIndex {
         let cell = self.cell_m;
         let r_out = r2_out.sqrt() + e;
 
-        let row_lo = ((cy - r_out - oy) * inv).floor();
-        let row_hi = ((cy + r_out - oy) * inv).floor();
+        let row_lo = floor_fast((cy - r_out - oy) * inv);
+        let row_hi = floor_fast((cy + r_out - oy) * inv);
         if row_hi < 0.0 || row_lo >= ny {
             return 0.0;
         }
@@ -736,6 +757,31 @@ mod tests {
             let brute = brute_force_weight_within(&pts, &w, c, r);
             assert_abs_diff_eq!(index.weight_within(c, r), brute, epsilon = 1e-9);
         }
+    }
+
+    #[test]
+    fn fast_rounding_matches_std() {
+        for x in [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            2.999,
+            -2.999,
+            1e15 + 0.5,
+            -1e15 - 0.5,
+            4.5e18,
+            -4.5e18,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+        ] {
+            assert_eq!(floor_fast(x), x.floor(), "floor {x}");
+            assert_eq!(ceil_fast(x), x.ceil(), "ceil {x}");
+        }
+        assert!(floor_fast(f64::NAN).is_nan());
+        assert!(floor_fast(1e300) >= 9.2e18 && floor_fast(-1e300) <= -9.2e18);
     }
 
     #[test]
