@@ -17,7 +17,7 @@ use super::{Ctx, FigureOutput};
 use crate::error::CliError;
 use crate::plot::xy::{Legend, LineChart, Mark, Series, render_charts_svg};
 
-/// Standoff radius (m), speed (m/s), sample period (s).
+/// Standoff radius (m).
 pub const RADIUS_M: f64 = 30.0;
 /// UAV speed (m/s).
 pub const SPEED_M_S: f64 = 14.0;
@@ -176,4 +176,41 @@ pub fn fig06(_: &Ctx) -> Result<FigureOutput, CliError> {
         ],
         notes: vec![note],
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn sweep_scenarios_validate_and_cover_zero_to_pi() {
+        let rhos = rhos_deg();
+        assert_eq!(
+            (rhos[0], rhos[rhos.len() - 1], rhos.len()),
+            (0.0, 180.0, 37)
+        );
+        for law in ["tvfg", "lvfg"] {
+            let text = scenario_toml(law, 90.0);
+            assert!(
+                standoff_sim::parse_scenario(&text, std::path::Path::new("t.toml")).is_ok(),
+                "{text}"
+            );
+        }
+        assert_relative_eq!(
+            orbit_tolerance_m(),
+            asb_lvfg(30.0, 14.0, 1.0) + 1.0,
+            epsilon = 1e-12
+        );
+    }
+
+    #[test]
+    fn tvfg_heading_at_the_target_is_more_efficient_than_lvfg() {
+        let (tv, tt) = efficiencies("tvfg", 0.0).unwrap();
+        let (lv, _) = efficiencies("lvfg", 0.0).unwrap();
+        let (tv, tt, lv) = (tv.unwrap(), tt.unwrap(), lv.unwrap());
+        assert!(tv < lv, "TVFG {tv} vs LVFG {lv}");
+        // Constant speed, no wind: time and distance efficiency agree.
+        assert_relative_eq!(tv, tt, epsilon = 1e-9);
+    }
 }

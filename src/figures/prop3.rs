@@ -173,3 +173,28 @@ pub fn fig07(_: &Ctx) -> Result<FigureOutput, CliError> {
         ],
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn marker_scenarios_validate() {
+        for law in ["tlvfg", "lvfg"] {
+            for &dt in &DTS_S {
+                let text = scenario_toml(law, 40.0, dt);
+                assert!(
+                    standoff_sim::parse_scenario(&text, std::path::Path::new("t.toml")).is_ok(),
+                    "{text}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn simulated_lvfg_matches_prop3_at_40_m() {
+        let asb = simulated_asb("lvfg", 40.0, 1.0).unwrap().unwrap();
+        let want = asb_lvfg(40.0, SPEED_M_S, 1.0);
+        assert!((asb - want).abs() < 1e-3 * want, "{asb} vs {want}");
+    }
+}
