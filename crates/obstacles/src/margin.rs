@@ -58,6 +58,8 @@
 /// - `turn_rate_max_rad_s` not positive or NaN: `f64::INFINITY` (a UAV that cannot turn
 ///   cannot avoid anything); infinite: `V dt` (heading changes are instant, only the move
 ///   counts).
+/// - Extreme finite values never give NaN: a turn per step `w dt` that underflows to `0`
+///   gives the limit `V / w + V dt`; a result beyond `f64::MAX` is `+inf`.
 ///
 /// ```
 /// use standoff_obstacles::safety_margin_m;
@@ -84,8 +86,16 @@ pub fn safety_margin_m(speed_m_s: f64, turn_rate_max_rad_s: f64, dt_s: f64) -> f
         };
     }
     let step = v * dt_s;
-    let turn = (turn_rate_max_rad_s * dt_s).min(std::f64::consts::PI);
-    let r_d = step / (2.0 * (turn / 2.0).sin());
+    let turn = turn_rate_max_rad_s * dt_s;
+    let r_d = if turn >= std::f64::consts::PI {
+        step / 2.0 // a half turn or more in one step: the chord is the diameter
+    } else {
+        // step / (2 sin(turn / 2)) written as (V / w) (h / sin h), h = turn / 2, so that a
+        // turn that underflows to 0 gives the limit V / w, not 0 / 0.
+        let h = turn / 2.0;
+        let h_over_sin = if h > 0.0 { h / h.sin() } else { 1.0 };
+        v / turn_rate_max_rad_s * h_over_sin
+    };
     r_d + step
 }
 
@@ -164,5 +174,20 @@ mod tests {
                 p = next;
             }
         }
+    }
+
+    #[test]
+    fn underflowing_turn_per_step_is_not_nan() {
+        // w dt underflows to 0 (found by tests/it/no_nan.rs): 0 / 0 before.
+        let (v, w, dt) = (
+            1.334685083295269e-138,
+            2.0024497924970703e-308,
+            1.2447749297908633e-308,
+        );
+        let m = safety_margin_m(v, w, dt);
+        assert_relative_eq!(m, v / w, max_relative = 1e-12);
+        // Still the closed form for ordinary values, and V dt / 2 + V dt past a half turn.
+        assert_relative_eq!(safety_margin_m(10.0, 4.0, 1.0), 15.0, max_relative = 1e-12);
+        assert!(safety_margin_m(f64::MAX, 1e-300, f64::MAX).is_infinite());
     }
 }

@@ -43,7 +43,8 @@ impl PathPiece {
         }
     }
 
-    /// Length of the piece (m): the chord for a line, `r * angle` for an arc.
+    /// Length of the piece (m): the chord for a line, `r * angle` for an arc. `+inf` (never
+    /// NaN) for finite endpoints only when the true length exceeds `f64::MAX`.
     ///
     /// ```
     /// use standoff_obstacles::PathPiece;
@@ -59,7 +60,10 @@ impl PathPiece {
     /// ```
     pub fn length_m(&self) -> f64 {
         match *self {
-            PathPiece::Line { from, to } => from.distance(to),
+            PathPiece::Line { from, to } => {
+                let d = to - from;
+                d.x.hypot(d.y) // no overflow of the squares: inf only if the chord is
+            }
             PathPiece::Arc {
                 circle,
                 from,
@@ -69,7 +73,10 @@ impl PathPiece {
         }
     }
 
-    /// Point at arc length `s_m` from the start (clamped to `[0, length]`).
+    /// Point at arc length `s_m` from the start (clamped to `[0, length]`; a NaN `s_m` is the
+    /// start). A line is interpolated as a convex combination of its ends, which cannot
+    /// overflow; on a line longer than `f64::MAX` (or with an infinite end, which a plan
+    /// whose true points exceed `f64::MAX` can have) a point that would be NaN is the start.
     pub fn point_at(&self, s_m: f64) -> DVec2 {
         let len = self.length_m();
         let s = if s_m.is_nan() {
@@ -79,8 +86,13 @@ impl PathPiece {
         };
         match *self {
             PathPiece::Line { from, to } => {
-                if len > 0.0 {
-                    from.lerp(to, s / len)
+                if s >= len {
+                    to
+                } else if s > 0.0 {
+                    let u = s / len;
+                    let p = from * (1.0 - u) + to * u;
+                    // An infinite end (a plan beyond f64::MAX) times u = 0 or inf - inf.
+                    if p.is_nan() { from } else { p }
                 } else {
                     from
                 }
@@ -99,9 +111,24 @@ impl PathPiece {
     }
 
     /// Unit direction of travel at the start of the piece; `None` for a zero-length piece.
+    /// Overflow- and underflow-safe for lines (very long or very short ones have a
+    /// direction too).
     pub fn direction_at_start(&self) -> Option<DVec2> {
         match *self {
-            PathPiece::Line { from, to } => (to - from).try_normalize(),
+            PathPiece::Line { from, to } => {
+                let d = to - from;
+                let d = if d.is_finite() {
+                    d
+                } else {
+                    to * 0.5 - from * 0.5
+                };
+                let m = d.abs().max_element();
+                if m > 0.0 && m.is_finite() {
+                    (d / m).try_normalize()
+                } else {
+                    None
+                }
+            }
             PathPiece::Arc {
                 circle, from, ccw, ..
             } => {
@@ -307,5 +334,40 @@ mod tests {
         assert_eq!(*pts.last().unwrap(), DVec2::new(0.0, -10.0));
         assert_eq!(path.sample(f64::NAN).len(), 3);
         assert!(Path::default().sample(1.0).is_empty());
+    }
+
+    #[test]
+    fn huge_and_tiny_lines_give_no_nan() {
+        // 3.4e308 long: longer than f64::MAX (found by tests/it/no_nan.rs).
+        let long = PathPiece::Line {
+            from: DVec2::new(-1.7e308, 0.0),
+            to: DVec2::new(1.7e308, 0.0),
+        };
+        assert_eq!(long.length_m(), f64::INFINITY);
+        assert_eq!(long.point_at(0.0), DVec2::new(-1.7e308, 0.0));
+        assert_eq!(long.point_at(1e300), DVec2::new(-1.7e308, 0.0));
+        assert_eq!(long.point_at(f64::INFINITY), DVec2::new(1.7e308, 0.0));
+        assert_eq!(long.direction_at_start(), Some(DVec2::X));
+        let to_inf = PathPiece::Line {
+            from: DVec2::new(0.0, f64::MAX),
+            to: DVec2::new(f64::INFINITY, 0.0),
+        };
+        assert_eq!(to_inf.point_at(f64::MAX), DVec2::new(0.0, f64::MAX));
+        // 1e200 long: representable, though its square is not.
+        let big = PathPiece::Line {
+            from: DVec2::ZERO,
+            to: DVec2::new(6e199, 8e199),
+        };
+        assert_abs_diff_eq!(big.length_m() / 1e200, 1.0, epsilon = 1e-15);
+        let mid = big.point_at(0.5e200);
+        assert_abs_diff_eq!(mid.x / 3e199, 1.0, epsilon = 1e-12);
+        assert_abs_diff_eq!(mid.y / 4e199, 1.0, epsilon = 1e-12);
+        // Subnormal: still a direction.
+        let tiny = PathPiece::Line {
+            from: DVec2::ZERO,
+            to: DVec2::new(0.0, 1e-310),
+        };
+        assert!(tiny.length_m() > 0.0);
+        assert_eq!(tiny.direction_at_start(), Some(DVec2::Y));
     }
 }

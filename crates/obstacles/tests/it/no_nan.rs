@@ -5,8 +5,8 @@ use glam::DVec2;
 use proptest::prelude::*;
 use standoff_geometry::Circle;
 use standoff_obstacles::{
-    Obstacle, ObstacleField, PaperConfig, Plan, enclosing_circle, merge_overlapping, plan_exact,
-    plan_paper,
+    Obstacle, ObstacleField, OrbitBlockage, PaperConfig, Plan, Planner, enclosing_circle,
+    merge_overlapping, orbit_blockage, plan_exact, plan_paper, safety_margin_m, wind_margin_m,
 };
 
 /// Any finite f64 (normal, subnormal or zero, either sign, `±f64::MAX` included), mixed with
@@ -48,13 +48,29 @@ fn obstacles(c: DVec2, p: DVec2, q: DVec2, r: f64, angle: f64) -> Vec<Obstacle> 
         .collect()
 }
 
-fn check_plan(plan: &Plan) -> Result<(), TestCaseError> {
-    prop_assert!(!plan.path.length_m.is_nan());
+/// No NaN in the plan, nor in what guidance and plotting ask of its path (`s` any finite
+/// arc length or step).
+fn check_plan(plan: &Plan, s: f64) -> Result<(), TestCaseError> {
+    let path = &plan.path;
+    prop_assert!(!path.length_m.is_nan());
     prop_assert!(!plan.goal.is_nan());
-    for piece in &plan.path.pieces {
+    for piece in &path.pieces {
         prop_assert!(!piece.start().is_nan() && !piece.end().is_nan());
         prop_assert!(!piece.length_m().is_nan());
+        prop_assert!(!piece.point_at(s).is_nan(), "{piece:?} at {s}");
+        prop_assert!(!piece.direction_at_start().is_some_and(|d| d.is_nan()));
     }
+    prop_assert!(!path.point_at(s).is_some_and(|p| p.is_nan()));
+    prop_assert!(!path.course(s).is_some_and(|d| d.is_nan()));
+    prop_assert!(!path.direction_at_start().is_some_and(|d| d.is_nan()));
+    prop_assert!(!path.first_waypoint().is_some_and(|p| p.is_nan()));
+    // A coarse step keeps the sample small (the point count is capped anyway).
+    let step = if s.abs() > 0.0 {
+        s.abs().max(path.length_m / 64.0)
+    } else {
+        s
+    };
+    prop_assert!(path.sample(step).iter().all(|p| !p.is_nan()));
     Ok(())
 }
 
@@ -110,7 +126,38 @@ proptest! {
         let exact = plan_exact(start, goal, &circles);
         let paper = plan_paper(start, goal, &circles, &cfg);
         prop_assert!(exact.is_ok() && paper.is_ok(), "finite input is accepted");
-        check_plan(&exact.unwrap())?;
-        check_plan(&paper.unwrap())?;
+        check_plan(&exact.unwrap(), start.x)?;
+        check_plan(&paper.unwrap(), goal.y)?;
+    }
+
+    #[test]
+    fn margins_orbits_and_field_plans_are_never_nan(
+        circles in prop::collection::vec(any_circle(), 0..6),
+        orbit in any_circle(), ccw in any::<bool>(),
+        uav in any_point(), goal in any_point(),
+        v in any_finite(), w in any_finite(), dt in any_finite(), t in any_finite(),
+    ) {
+        prop_assert!(!safety_margin_m(v, w, dt).is_nan());
+        prop_assert!(!wind_margin_m(v, w).is_nan());
+        match orbit_blockage(&orbit, ccw, uav, &circles) {
+            OrbitBlockage::Blocked { enter, rejoin, ahead_m, blocked_arc_m } => {
+                prop_assert!(!enter.is_nan() && !rejoin.is_nan());
+                prop_assert!(!ahead_m.is_nan() && !blocked_arc_m.is_nan());
+            }
+            OrbitBlockage::Clear | OrbitBlockage::FullyBlocked => {}
+        }
+        let field = ObstacleField::new(
+            circles
+                .iter()
+                .filter_map(|c| Obstacle::circle(c.center, c.radius).ok())
+                .collect(),
+        );
+        let cfg = PaperConfig { max_expansions: 2_000, ..PaperConfig::default() };
+        for planner in [Planner::Exact, Planner::Paper(cfg)] {
+            // Finite input; only an infinitely inflated circle may be refused.
+            if let Ok(plan) = field.plan(&planner, uav, goal, t, dt) {
+                check_plan(&plan, v)?;
+            }
+        }
     }
 }
