@@ -1,5 +1,8 @@
 //! Totality over the whole finite range: no public function of the crate panics or returns
-//! NaN for any finite input, tiny, huge (near `f64::MAX`) and ordinary values mixed.
+//! NaN for any finite input, tiny, huge (near `f64::MAX`) and ordinary values mixed
+//! (obstacle constructors and clearances, outlines, enclosing and merging, both planners
+//! directly and through the field, margins, orbit blockage, path queries). A result may be
+//! `±inf` where the true value exceeds `f64::MAX`. Fixed seed (see `common::config`).
 
 use glam::DVec2;
 use proptest::prelude::*;
@@ -30,6 +33,24 @@ fn any_point() -> impl Strategy<Value = DVec2> {
 /// the raw radius is what the functions see).
 fn any_circle() -> impl Strategy<Value = Circle> {
     (any_point(), any_finite()).prop_map(|(center, radius)| Circle { center, radius })
+}
+
+/// Whether `outer` encloses `inner` (radii read as [`Circle::effective_radius`]), up to a
+/// relative rounding tolerance; the distance is computed at half scale so it cannot overflow.
+fn covers(outer: &Circle, inner: &Circle) -> bool {
+    let (ro, ri) = (outer.effective_radius(), inner.effective_radius());
+    if ro == f64::INFINITY {
+        return true;
+    }
+    let d = outer.center * 0.5 - inner.center * 0.5;
+    let half_reach = d.x.hypot(d.y) + ri * 0.5;
+    let scale = outer
+        .center
+        .abs()
+        .max_element()
+        .max(inner.center.abs().max_element())
+        .max(ro);
+    half_reach <= ro * 0.5 + 1e-12 * scale + f64::MIN_POSITIVE
 }
 
 /// Every obstacle constructor with the same finite numbers; the ones that accept them.
@@ -108,12 +129,18 @@ proptest! {
             prop_assert!(e.is_some(), "finite centres give a circle");
             let e = e.unwrap();
             prop_assert!(e.center.is_finite() && !e.radius.is_nan() && e.radius >= 0.0, "{w:?} -> {e:?}");
+            for c in w {
+                prop_assert!(covers(&e, c), "{e:?} does not enclose {c:?}");
+            }
         }
         let merged = merge_overlapping(&circles);
         prop_assert!(merged.len() <= circles.len());
         prop_assert!(!circles.is_empty() || merged.is_empty());
         for m in &merged {
             prop_assert!(m.center.is_finite() && !m.radius.is_nan() && m.radius >= 0.0, "{m:?}");
+        }
+        for c in &circles {
+            prop_assert!(merged.iter().any(|m| covers(m, c)), "{c:?} is not covered by {merged:?}");
         }
     }
 
