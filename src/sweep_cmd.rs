@@ -12,6 +12,9 @@ use standoff_sim::sweep::{Shard, SweepError, SweepResults, merge_shards, plan_sw
 use crate::error::CliError;
 use crate::output::{eprint_line, print_stdout};
 
+/// Most runs one `standoff sweep` process holds (its rows stay in memory until written).
+const MAX_RUNS_PER_SHARD: u64 = 10_000_000;
+
 /// Arguments of `standoff sweep`.
 #[derive(Debug, Args)]
 pub struct SweepArgs {
@@ -58,6 +61,15 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
         eprint_line(&format!("warning: ... and {} more", warnings.len() - 10));
     }
     let runs = shard.runs(plan.total_runs());
+    if runs.end - runs.start > MAX_RUNS_PER_SHARD {
+        let shards = plan.total_runs().div_ceil(MAX_RUNS_PER_SHARD);
+        return Err(CliError::BadInput(format!(
+            "{}: {} runs in one process are more than the limit of {MAX_RUNS_PER_SHARD} \
+             (their rows are kept in memory): split the sweep with --shard K/N, N >= {shards}",
+            args.scenario.display(),
+            runs.end - runs.start
+        )));
+    }
     let bar = progress_bar(runs.end - runs.start);
     let results = run_sweep(&plan, shard, &|| bar.inc(1));
     bar.finish_and_clear();
@@ -69,7 +81,7 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
         results.len(),
         plan.total_runs(),
         plan.grid_points(),
-        plan.seeds().len(),
+        plan.seed_count(),
     ))
 }
 

@@ -162,6 +162,11 @@ fn bad_input_exits_2_with_one_message_and_writes_nothing() {
         "bad.toml",
         &SWEEP.replace("[0.0, 4.0]", "[0.0, -4.0]"),
     );
+    let huge = write(
+        dir.path(),
+        "huge.toml",
+        &SWEEP.replace("seeds = 3", "seeds = 20000000"),
+    );
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (
             vec![&scenario, "--out", out.to_str().unwrap(), "--shard", "3/3"],
@@ -182,6 +187,10 @@ fn bad_input_exits_2_with_one_message_and_writes_nothing() {
         (
             vec![&bad_value, "--out", out.to_str().unwrap()],
             "wind.speed_m_s",
+        ),
+        (
+            vec![&huge, "--out", out.to_str().unwrap()],
+            "more than the limit of 10000000",
         ),
         (
             vec!["missing.toml", "--out", out.to_str().unwrap()],

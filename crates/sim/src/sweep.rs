@@ -173,7 +173,7 @@ pub struct SweepPlan {
     fingerprint: String,
     keys: Vec<String>,
     points: Vec<GridPoint>,
-    seeds: Vec<u64>,
+    seeds: Seeds,
     metric_columns: Vec<String>,
 }
 
@@ -193,22 +193,27 @@ impl SweepPlan {
         self.points.len() as u64
     }
 
-    /// The seeds run at every grid point.
-    pub fn seeds(&self) -> &[u64] {
-        &self.seeds
+    /// Number of seeds run at every grid point.
+    pub fn seed_count(&self) -> u64 {
+        self.seeds.len()
+    }
+
+    /// The `i`-th seed of every grid point (`None` for `i >= seed_count()`).
+    pub fn seed(&self, i: u64) -> Option<u64> {
+        self.seeds.get(i)
     }
 
     /// Grid points times seeds.
     pub fn total_runs(&self) -> u64 {
-        self.points.len() as u64 * self.seeds.len() as u64
+        self.points.len() as u64 * self.seeds.len()
     }
 
     /// The scenario of run `run` (its grid point's scenario with its seed); `None` past the
     /// last run.
     pub fn scenario_of_run(&self, run: u64) -> Option<Scenario> {
-        let n_seeds = self.seeds.len() as u64;
+        let n_seeds = self.seeds.len();
         let point = self.points.get(usize::try_from(run / n_seeds).ok()?)?;
-        let seed = self.seeds[(run % n_seeds) as usize];
+        let seed = self.seeds.get(run % n_seeds)?;
         Some(point.scenario.clone().with_seed(seed))
     }
 
@@ -248,7 +253,10 @@ pub fn plan_sweep(text: &str, path: &Path) -> Result<SweepPlan, SweepError> {
     let mut problems = Vec::new();
     let mut keys = Vec::new();
     let mut lists: Vec<Vec<Value>> = Vec::new();
-    let mut seeds = vec![base.sim().seed];
+    let mut seeds = Seeds::Range {
+        first: base.sim().seed,
+        count: 1,
+    };
     // Sorted whatever map type the toml crate is built with.
     let mut entries: Vec<(String, Value)> = sweep.into_iter().collect();
     entries.sort_by(|a, b| a.0.cmp(&b.0));
@@ -280,9 +288,7 @@ pub fn plan_sweep(text: &str, path: &Path) -> Result<SweepPlan, SweepError> {
         .try_fold(1u64, |acc, l| acc.checked_mul(l.len() as u64));
     match grid_points {
         Some(g) if g <= MAX_GRID_POINTS => {
-            if g.checked_mul(seeds.len() as u64)
-                .is_none_or(|r| r > MAX_RUNS)
-            {
+            if g.checked_mul(seeds.len()).is_none_or(|r| r > MAX_RUNS) {
                 problems.push(format!(
                     "{file}: sweep: {g} grid points x {} seeds exceed the limit of {MAX_RUNS} runs",
                     seeds.len()
@@ -353,13 +359,13 @@ pub fn plan_sweep(text: &str, path: &Path) -> Result<SweepPlan, SweepError> {
 /// order, calling `on_run_done` after each run (from any thread). The result does not
 /// depend on the number of threads.
 pub fn run_sweep(plan: &SweepPlan, shard: Shard, on_run_done: &(dyn Fn() + Sync)) -> SweepResults {
-    let n_seeds = plan.seeds.len() as u64;
+    let n_seeds = plan.seeds.len();
     let rows: Vec<RunRow> = shard
         .runs(plan.total_runs())
         .into_par_iter()
         .map(|r| {
             let point = r / n_seeds;
-            let seed = plan.seeds[(r % n_seeds) as usize];
+            let seed = plan.seeds.get(r % n_seeds).unwrap_or_default();
             let p = &plan.points[point as usize];
             let result = run(&p.scenario.clone().with_seed(seed));
             let mut metrics = Vec::with_capacity(plan.metric_columns.len());
@@ -688,14 +694,40 @@ fn student_t_975(df: u64) -> f64 {
         + (3.0 * z7 + 19.0 * z5 + 17.0 * z3 - 15.0 * z) / (384.0 * n * n * n)
 }
 
+/// The seeds of every grid point, without materialising `seeds = N`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+enum Seeds {
+    /// `first, first + 1, ...` (wrapping), `count` of them.
+    Range { first: u64, count: u64 },
+    /// An explicit list.
+    List(Vec<u64>),
+}
+
+impl Seeds {
+    fn len(&self) -> u64 {
+        match self {
+            Self::Range { count, .. } => *count,
+            Self::List(l) => l.len() as u64,
+        }
+    }
+
+    fn get(&self, i: u64) -> Option<u64> {
+        match self {
+            Self::Range { first, count } => (i < *count).then(|| first.wrapping_add(i)),
+            Self::List(l) => usize::try_from(i).ok().and_then(|i| l.get(i).copied()),
+        }
+    }
+}
+
 /// The seeds of `seeds = N` (`base..base + N`) or `seeds = [..]`.
-fn parse_seeds(value: &Value, base: u64) -> Result<Vec<u64>, String> {
+fn parse_seeds(value: &Value, base: u64) -> Result<Seeds, String> {
     let max = MAX_RUNS as i64;
     match value {
-        Value::Integer(n) if (1..=max).contains(n) => {
-            Ok((0..*n as u64).map(|i| base.wrapping_add(i)).collect())
-        }
-        Value::Array(list) if !list.is_empty() && list.len() as u64 <= MAX_RUNS => list
+        Value::Integer(n) if (1..=max).contains(n) => Ok(Seeds::Range {
+            first: base,
+            count: *n as u64,
+        }),
+        Value::Array(list) if !list.is_empty() => list
             .iter()
             .map(|v| match v {
                 Value::Integer(s) if *s >= 0 => Ok(*s as u64),
@@ -704,7 +736,8 @@ fn parse_seeds(value: &Value, base: u64) -> Result<Vec<u64>, String> {
                     short(other)
                 )),
             })
-            .collect(),
+            .collect::<Result<Vec<u64>, String>>()
+            .map(Seeds::List),
         other => Err(format!(
             "must be a number of seeds in [1, {MAX_RUNS}] or a non-empty list of seeds, got {}",
             short(other)

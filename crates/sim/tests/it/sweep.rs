@@ -68,7 +68,9 @@ fn grid_is_every_combination_in_key_order_times_seeds() {
     let p = plan(SWEEP).unwrap();
     assert_eq!(p.keys(), ["uavs[0].speed_m_s", "wind.speed_m_s"]);
     assert_eq!(p.grid_points(), 6);
-    assert_eq!(p.seeds(), [100, 101, 102, 103]);
+    assert_eq!(p.seed_count(), 4);
+    let seeds: Vec<_> = (0..5).map(|i| p.seed(i)).collect();
+    assert_eq!(seeds, [Some(100), Some(101), Some(102), Some(103), None]);
     assert_eq!(p.total_runs(), 24);
     let csv = run_sweep(&p, Shard::WHOLE, &|| {}).runs_csv();
     let lines: Vec<&str> = csv.lines().collect();
@@ -281,6 +283,19 @@ fn absurd_grids_are_refused_before_running() {
     );
     let e = error_text(&SWEEP.replace("seeds = 4", "seeds = 1000000000000"));
     assert!(e.contains("sweep.seeds"), "{e}");
+    let e = error_text(&SWEEP.replace("seeds = 4", "seeds = 1000000000"));
+    assert!(
+        e.contains("6 grid points x 1000000000 seeds exceed the limit of 1000000000 runs"),
+        "{e}"
+    );
+    // 10^9 seeds on one point plan without holding 10^9 seeds in memory.
+    let one_point = SWEEP
+        .replace("seeds = 4", "seeds = 1000000000")
+        .replace("[12.0, 14.0]", "[12.0]")
+        .replace("[0.0, 2.0, 5.0]", "[0.0]");
+    let p = plan(&one_point).unwrap();
+    assert_eq!(p.total_runs(), 1_000_000_000);
+    assert_eq!(p.seed(999_999_999), Some(100 + 999_999_999));
 }
 
 #[test]
