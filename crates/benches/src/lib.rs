@@ -8,6 +8,7 @@
 //! | `guidance` | one guidance-law evaluation ([`GuidanceLaw::command`] and [`GuidanceLaw::field`]) of LVFG, TVFG and T+LVFG |
 //! | `simulator` | one simulator step, the guidance-only simulator ([`fly_guidance_only`]) and a whole 600-step scenario through [`standoff_sim::run`] |
 //! | `sweep` | a Monte Carlo sweep ([`standoff_sim::sweep`]) on 1 and 2 threads |
+//! | `examples/sweep_scaling.rs` | the same sweep on N threads, for CPU-time checks with `/usr/bin/time` |
 //!
 //! This library holds what the benches share: the benchmark scenario ([`scenario_toml`]),
 //! the guidance-only simulator loop ([`fly_guidance_only`]) and a spread of guidance inputs
