@@ -115,7 +115,7 @@ pub fn fig07(_: &Ctx) -> Result<FigureOutput, CliError> {
             let what = if law == "lvfg" {
                 "Prop. 3(ii)"
             } else {
-                "Prop. 3(i) bound"
+                "Prop. 3(i), least bias"
             };
             series.push(Series {
                 label: format!("{what}, dt = {dt} s"),
