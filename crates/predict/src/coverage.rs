@@ -42,35 +42,9 @@
 //! [`coverage_probability`] implements the correct value; [`coverage_probability_paper_printed`]
 //! keeps the printed one so tests and docs can show the discrepancy.
 
+use glam::DVec2;
+use standoff_geometry::{Circle, lens_area};
 use std::f64::consts::PI;
-
-/// Area of the intersection of two discs with radii `r_a`, `r_b` whose centres are `d` apart
-/// (eq. 13-14 geometry: the sum of the two circular segments of Prop. 4's `s_1`).
-///
-/// Inputs are assumed sanitised (finite, non-negative). Returns `pi min(r_a, r_b)^2` when one
-/// disc contains the other (including `d = 0`) and `0` when they are apart or touch externally.
-fn lens_area(r_a: f64, r_b: f64, d: f64) -> f64 {
-    if d >= r_a + r_b {
-        return 0.0;
-    }
-    let r_small = r_a.min(r_b);
-    if d <= (r_a - r_b).abs() {
-        return PI * r_small * r_small;
-    }
-    // Half central angles by the law of cosines (the paper's theta_1 / 2 and theta_2 / 2),
-    // clamped against rounding just inside the tangency limits.
-    let half_a = ((r_a * r_a + d * d - r_b * r_b) / (2.0 * r_a * d))
-        .clamp(-1.0, 1.0)
-        .acos();
-    let half_b = ((r_b * r_b + d * d - r_a * r_a) / (2.0 * r_b * d))
-        .clamp(-1.0, 1.0)
-        .acos();
-    let theta_a = 2.0 * half_a;
-    let theta_b = 2.0 * half_b;
-    let area =
-        0.5 * (theta_a - theta_a.sin()) * r_a * r_a + 0.5 * (theta_b - theta_b.sin()) * r_b * r_b;
-    area.clamp(0.0, PI * r_small * r_small)
-}
 
 /// Probability that a target uniformly distributed over a disc of radius
 /// `uncertainty_radius_m` lies inside a circular field of view of radius `fov_radius_m` whose
@@ -129,7 +103,10 @@ pub fn coverage_probability(fov_radius_m: f64, uncertainty_radius_m: f64, distan
         // The disc is negligible against the field of view (ratio beyond f64): a point.
         return if d <= r_c { 1.0 } else { 0.0 };
     }
-    let p = lens_area(ratio, 1.0, d_scaled) / PI;
+    // The lens of the two discs (eq. 13-14), by geometry's tangency-stable formula.
+    let fov = Circle::new(DVec2::ZERO, ratio);
+    let uncertainty = Circle::new(DVec2::new(d_scaled, 0.0), 1.0);
+    let p = lens_area(&fov, &uncertainty) / PI;
     if p.is_nan() { 0.0 } else { p.clamp(0.0, 1.0) }
 }
 

@@ -215,21 +215,12 @@ impl ParticlePredictor {
         validate(prior, config)?;
         let motion = FreeSpaceMotion::new(motion.accel_noise_m_s_per_sqrt_s, motion.speed_max_m_s)?;
         let n = config.particle_count;
-        let mut pf = Self {
-            kind: Kind::Free {
-                motion,
-                vel: vec![DVec2::ZERO; n],
-                scratch_vel: Vec::new(),
-            },
-            pos: vec![DVec2::ZERO; n],
-            weights: vec![1.0 / n as f64; n],
-            prior: *prior,
-            config: *config,
-            scratch_idx: Vec::new(),
-            scratch_pos: Vec::new(),
+        let kind = Kind::Free {
+            motion,
+            vel: vec![DVec2::ZERO; n],
+            scratch_vel: Vec::new(),
         };
-        pf.redraw(prior.pos, prior.pos_std_m, prior.vel, rng);
-        Ok(pf)
+        Ok(Self::drawn(kind, prior, config, rng))
     }
 
     /// Road particles drawn from the prior (section 3.3): each at the road point closest to
@@ -257,16 +248,24 @@ impl ParticlePredictor {
         motion.validate()?;
         let n = config.particle_count;
         let start = network.closest(prior.pos);
+        let kind = Kind::Road {
+            network,
+            motion,
+            lanes: vec![start; n],
+            base_speed: vec![0.0; n],
+            speed: vec![0.0; n],
+            scratch_lanes: Vec::new(),
+            scratch_speed: Vec::new(),
+        };
+        Ok(Self::drawn(kind, prior, config, rng))
+    }
+
+    /// A predictor of `config.particle_count` particles of the given kind, drawn from the
+    /// prior with equal weights (shared by [`Self::free_space`] and [`Self::road`]).
+    fn drawn(kind: Kind, prior: &TargetPrior, config: &PredictorConfig, rng: &mut Pcg64) -> Self {
+        let n = config.particle_count;
         let mut pf = Self {
-            kind: Kind::Road {
-                network,
-                motion,
-                lanes: vec![start; n],
-                base_speed: vec![0.0; n],
-                speed: vec![0.0; n],
-                scratch_lanes: Vec::new(),
-                scratch_speed: Vec::new(),
-            },
+            kind,
             pos: vec![DVec2::ZERO; n],
             weights: vec![1.0 / n as f64; n],
             prior: *prior,
@@ -275,7 +274,7 @@ impl ParticlePredictor {
             scratch_pos: Vec::new(),
         };
         pf.redraw(prior.pos, prior.pos_std_m, prior.vel, rng);
-        Ok(pf)
+        pf
     }
 
     /// Redraws every particle around `center` with per-axis standard deviation `std_m`, with
