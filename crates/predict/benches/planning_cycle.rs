@@ -67,6 +67,18 @@ fn bench(crit: &mut Criterion) {
             BatchSize::LargeInput,
         )
     });
+    parts.bench_function("road_junction_edge/update_plan", |b| {
+        let junction = &scenarios[2].1;
+        b.iter_batched_ref(
+            || junction.clone(),
+            |c| {
+                let uav = c.region.uav_pos();
+                c.pf.update(&c.sensor, uav, &c.observation, &mut c.rng);
+                black_box(planner.plan(&c.pf, &c.region, M, c.sensor.fov_radius_m, &mut c.rng))
+            },
+            BatchSize::LargeInput,
+        )
+    });
     parts.bench_function("road_tracking/plan", |b| {
         b.iter_batched_ref(
             || base.clone(),

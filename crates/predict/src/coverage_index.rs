@@ -30,9 +30,11 @@
 //! particles per sub-cell if they filled it, at most 32 x 32), its particles re-sorted by
 //! sub-cell, and a boundary crossing such a cell runs the same row algorithm on the
 //! sub-grid. What remains proportional to the particles is the thin band along the circle:
-//! particles within about one (sub-)cell of it are tested one by one, so a dense road
-//! running along the edge of the field of view stays the costly case (any exact method
-//! must look at those particles).
+//! particles within about one (sub-)cell of it are tested one by one, so dense roads
+//! crossed by the edge of the field of view stay the costly case for a 2-D grid. Road
+//! particles on a few edges are better served by [`crate::SegmentCoverageIndex`], which
+//! bins them along the edges (the chord of the disc with an edge has two ends, so only the
+//! particles of two small bins per edge are tested); [`crate::Planner`] picks it for them.
 //!
 //! # Exactness
 //!
@@ -93,7 +95,7 @@ fn pitch_for_cells(width: f64, height: f64, cells: f64) -> f64 {
 }
 
 /// Relative slack on the squared radius used to classify cells (see the module docs).
-const RADIUS_SLACK: f64 = 1e-12;
+pub(crate) const RADIUS_SLACK: f64 = 1e-12;
 
 /// Weighted particles bucketed for fast exact disc queries (see the [module docs](self)).
 ///
@@ -151,7 +153,7 @@ pub struct CoverageIndex {
 
 /// Whether a particle takes part in coverage: finite position and finite positive weight.
 #[inline]
-fn usable(p: DVec2, w: f64) -> bool {
+pub(crate) fn usable(p: DVec2, w: f64) -> bool {
     p.is_finite() && w.is_finite() && w > 0.0
 }
 
@@ -181,7 +183,7 @@ fn interval_distances(v: f64, lo: f64, hi: f64) -> (f64, f64) {
 /// instruction): exact for `|x| < 2^63`, saturating beyond (the callers clamp the result to
 /// the grid anyway), NaN for NaN.
 #[inline]
-fn floor_fast(x: f64) -> f64 {
+pub(crate) fn floor_fast(x: f64) -> f64 {
     let t = x as i64 as f64;
     if x.is_nan() {
         x
@@ -194,7 +196,7 @@ fn floor_fast(x: f64) -> f64 {
 
 /// `x.ceil()` in the manner of [`floor_fast`].
 #[inline]
-fn ceil_fast(x: f64) -> f64 {
+pub(crate) fn ceil_fast(x: f64) -> f64 {
     -floor_fast(-x)
 }
 
@@ -246,6 +248,21 @@ fn row_runs(
         }
     }
     Some(RowRuns { lo, hi, inner })
+}
+
+/// Sum of the weights `w` of the packed particles `[x, y, w]` with
+/// `(x - cx)^2 + (y - cy)^2 <= r2`: the test of [`brute_force_weight_within`], written out.
+#[inline]
+pub(crate) fn exact_sum(particles: &[[f64; 3]], cx: f64, cy: f64, r2: f64) -> f64 {
+    let mut s = 0.0;
+    for &[x, y, w] in particles {
+        let dx = x - cx;
+        let dy = y - cy;
+        if dx * dx + dy * dy <= r2 {
+            s += w;
+        }
+    }
+    s
 }
 
 /// Sum of the weights of the particles with `(p - c).length_squared() <= r * r`, by testing
@@ -319,13 +336,22 @@ impl CloudBounds {
         let mut b = Self::default();
         for (&p, &w) in positions.iter().zip(weights) {
             if usable(p, w) {
-                b.lo = b.lo.min(p);
-                b.hi = b.hi.max(p);
-                b.count += 1;
-                b.total_weight += w;
+                b.include(p, w);
             }
         }
         b
+    }
+
+    /// Adds one usable particle (the caller checks [`usable`]).
+    #[inline]
+    pub(crate) fn include(&mut self, p: DVec2, w: f64) {
+        // Plain comparisons (p is finite): cheaper than the NaN-aware `min`/`max`.
+        self.lo.x = if p.x < self.lo.x { p.x } else { self.lo.x };
+        self.lo.y = if p.y < self.lo.y { p.y } else { self.lo.y };
+        self.hi.x = if p.x > self.hi.x { p.x } else { self.hi.x };
+        self.hi.y = if p.y > self.hi.y { p.y } else { self.hi.y };
+        self.count += 1;
+        self.total_weight += w;
     }
 
     /// Number of usable particles.
@@ -717,16 +743,7 @@ impl CoverageIndex {
     /// Exact test of the sorted particles `from..to`.
     #[inline]
     fn exact(&self, from: usize, to: usize, cx: f64, cy: f64, r2: f64) -> f64 {
-        let particles = &self.sorted[from..to];
-        let mut s = 0.0;
-        for &[x, y, w] in particles {
-            let dx = x - cx;
-            let dy = y - cy;
-            if dx * dx + dy * dy <= r2 {
-                s += w;
-            }
-        }
-        s
+        exact_sum(&self.sorted[from..to], cx, cy, r2)
     }
 }
 

@@ -35,6 +35,7 @@ use rand_pcg::Pcg64;
 use crate::coverage_index::{CloudBounds, CoverageIndex, DEFAULT_CELLS_PER_RADIUS};
 use crate::predictor::ParticlePredictor;
 use crate::reachable::ReachableRegion;
+use crate::segment_index::SegmentCoverageIndex;
 
 /// Scores closer than this to the best are ties (scores are shares in `[0, 1]`).
 pub const SCORE_TIE_TOLERANCE: f64 = 1e-9;
@@ -111,6 +112,62 @@ pub fn choose_destination(
     chosen
 }
 
+/// Every this many particles form the sample of [`some_view_splits_a_sample`].
+const SPLIT_SAMPLE_STRIDE: usize = 16;
+
+/// At most this many candidates are tested particle by particle against the sample.
+const SPLIT_SAMPLE_CANDIDATES: usize = 8;
+
+/// Whether the disc of radius `fov_radius_m` about some candidate certainly holds some of
+/// the usable particles but not all (so [`CloudBounds`] cannot decide it), judged from
+/// every [`SPLIT_SAMPLE_STRIDE`]-th particle: `true` only when a sampled particle lies
+/// inside and another outside one disc (the test of
+/// [`brute_force_weight_within`](crate::coverage_index::brute_force_weight_within)).
+/// Only candidates whose disc boundary crosses the sample's bounding box are tested, at
+/// most [`SPLIT_SAMPLE_CANDIDATES`] of them; `false` means "not shown", not "no split".
+fn some_view_splits_a_sample(
+    positions: &[DVec2],
+    weights: &[f64],
+    candidates: &[DVec2],
+    fov_radius_m: f64,
+) -> bool {
+    let n = positions.len().min(weights.len());
+    let sample = || {
+        (0..n)
+            .step_by(SPLIT_SAMPLE_STRIDE)
+            .map(|i| (positions[i], weights[i]))
+            .filter(|&(p, w)| p.is_finite() && w.is_finite() && w > 0.0)
+    };
+    let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+    for (p, _) in sample() {
+        lo = lo.min(p);
+        hi = hi.max(p);
+    }
+    let r2 = fov_radius_m * fov_radius_m;
+    if !(lo.x <= hi.x && r2.is_finite()) {
+        return false;
+    }
+    let crossing = candidates.iter().filter(|&&c| {
+        let far = (c - lo).abs().max((hi - c).abs());
+        let near = (lo - c).max(c - hi).max(DVec2::ZERO);
+        far.length_squared() > r2 && near.length_squared() <= r2
+    });
+    for &c in crossing.take(SPLIT_SAMPLE_CANDIDATES) {
+        let (mut inside, mut outside) = (false, false);
+        for (p, _) in sample() {
+            if (p - c).length_squared() <= r2 {
+                inside = true;
+            } else {
+                outside = true;
+            }
+            if inside && outside {
+                return true;
+            }
+        }
+    }
+    false
+}
+
 /// How the UAV steers toward a destination (see the [module docs](self)).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SteeringMode {
@@ -130,15 +187,42 @@ pub fn steering_mode(estimate_pos: DVec2, uav_pos: DVec2, fov_radius_m: f64) -> 
     }
 }
 
+/// Road particles on at most this many road edges are scored with the
+/// [`SegmentCoverageIndex`] (whose queries visit every occupied edge), more spread ones with
+/// the [`CoverageIndex`] grid.
+pub const SEGMENT_INDEX_MAX_EDGES: usize = 128;
+
+/// Which coverage structure a [`Planner::plan`] scored the candidates with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ScoringIndex {
+    /// None: the particles' bounding box decided every candidate ([`CloudBounds`]), or no
+    /// plan yet.
+    #[default]
+    BoundsOnly,
+    /// The 2-D grid, [`Planner::index`].
+    Grid,
+    /// The per-edge index of road particles, [`Planner::segment_index`].
+    Segments,
+}
+
 /// One planning cycle's destination selection with reusable buffers: samples candidates
-/// over the reachable region, indexes the particles ([`CoverageIndex`]; skipped when the
-/// particles' bounding box alone decides every candidate, [`CloudBounds`]), scores every
-/// candidate by eq. 19 and picks by eq. 20.
+/// over the reachable region, indexes the particles, scores every candidate by eq. 19 and
+/// picks by eq. 20.
+///
+/// The index is skipped when the particles' bounding box alone decides every candidate
+/// ([`CloudBounds`]). Otherwise road particles on at most [`SEGMENT_INDEX_MAX_EDGES`]
+/// edges go into a [`SegmentCoverageIndex`] (per-edge arc-length bins: the cost of a query
+/// does not depend on how densely the particles crowd the streets), all others into a
+/// [`CoverageIndex`] grid. Both are exact, so the choice affects speed only.
 #[derive(Debug, Clone)]
 pub struct Planner {
     index: CoverageIndex,
+    segment_index: SegmentCoverageIndex,
+    segments: Vec<(DVec2, DVec2)>,
+    edge_of_lane: Vec<u32>,
     candidates: Vec<DVec2>,
     cells_per_radius: f64,
+    last: ScoringIndex,
 }
 
 impl Default for Planner {
@@ -158,8 +242,12 @@ impl Planner {
     pub fn with_resolution(cells_per_radius: f64) -> Self {
         Self {
             index: CoverageIndex::default(),
+            segment_index: SegmentCoverageIndex::default(),
+            segments: Vec::new(),
+            edge_of_lane: Vec::new(),
             candidates: Vec::new(),
             cells_per_radius,
+            last: ScoringIndex::BoundsOnly,
         }
     }
 
@@ -177,29 +265,46 @@ impl Planner {
     ) -> Option<Destination> {
         region.sample_into(candidate_count, rng, &mut self.candidates);
         let (positions, weights) = (predictor.positions(), predictor.weights());
-        let bounds = CloudBounds::of(positions, weights);
-        let total = bounds.total_weight();
-        let share = |w: f64| {
-            if total > 0.0 {
-                (w / total).clamp(0.0, 1.0)
+        // The bounding box decides every candidate only if no field of view splits the
+        // particles; when a sample already shows a split, skip the pass over the box.
+        let bounds =
+            if some_view_splits_a_sample(positions, weights, &self.candidates, fov_radius_m) {
+                None
             } else {
-                0.0
-            }
-        };
-        let all_trivial = self
-            .candidates
-            .iter()
-            .all(|&c| bounds.trivial_weight(c, fov_radius_m).is_some());
-        let best = if all_trivial {
+                let bounds = CloudBounds::of(positions, weights);
+                let all_trivial = self
+                    .candidates
+                    .iter()
+                    .all(|&c| bounds.trivial_weight(c, fov_radius_m).is_some());
+                all_trivial.then_some(bounds)
+            };
+        let uav_pos = region.uav_pos();
+        let best = if let Some(bounds) = bounds {
             // Every field of view holds all particles or none: no index needed.
-            choose_destination(&self.candidates, region.uav_pos(), |c| {
+            self.last = ScoringIndex::BoundsOnly;
+            let total = bounds.total_weight();
+            let share = |w: f64| {
+                if total > 0.0 {
+                    (w / total).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                }
+            };
+            choose_destination(&self.candidates, uav_pos, |c| {
                 share(bounds.trivial_weight(c, fov_radius_m).unwrap_or(0.0))
             })?
+        } else if self.rebuild_segment_index(predictor) {
+            self.last = ScoringIndex::Segments;
+            let index = &self.segment_index;
+            choose_destination(&self.candidates, uav_pos, |c| {
+                index.fraction_within(c, fov_radius_m)
+            })?
         } else {
+            self.last = ScoringIndex::Grid;
             self.index
                 .rebuild(positions, weights, fov_radius_m, self.cells_per_radius);
             let index = &self.index;
-            choose_destination(&self.candidates, region.uav_pos(), |c| {
+            choose_destination(&self.candidates, uav_pos, |c| {
                 index.fraction_within(c, fov_radius_m)
             })?
         };
@@ -215,16 +320,59 @@ impl Planner {
         })
     }
 
+    /// Fills the segment index with road particles on at most [`SEGMENT_INDEX_MAX_EDGES`]
+    /// edges; `false` (index empty) for free-space particles or more edges.
+    fn rebuild_segment_index(&mut self, predictor: &ParticlePredictor) -> bool {
+        let (Some(network), Some(lanes)) = (predictor.road_network(), predictor.road_positions())
+        else {
+            return false;
+        };
+        self.segments.clear();
+        self.segments.extend(network.segments());
+        // Edge of each lane, looked up once per lane seen.
+        let edge_of_lane = &mut self.edge_of_lane;
+        edge_of_lane.clear();
+        edge_of_lane.resize(network.lane_count(), u32::MAX);
+        self.segment_index.rebuild_limited(
+            predictor.positions(),
+            predictor.weights(),
+            &self.segments,
+            |i| {
+                let pos = &lanes[i];
+                match edge_of_lane.get_mut(pos.lane()) {
+                    Some(e) if *e != u32::MAX => *e as usize,
+                    Some(e) => {
+                        let edge = network.edge_of(pos);
+                        *e = edge as u32;
+                        edge
+                    }
+                    None => network.edge_of(pos),
+                }
+            },
+            SEGMENT_INDEX_MAX_EDGES,
+        )
+    }
+
     /// The candidates of the last [`Planner::plan`].
     pub fn candidates(&self) -> &[DVec2] {
         &self.candidates
     }
 
-    /// The coverage index of the last [`Planner::plan`] that needed one (plans where every
-    /// candidate's field of view holds all particles or none skip it, see
-    /// [`CloudBounds`]).
+    /// Which index the last [`Planner::plan`] scored with.
+    pub fn scoring_index(&self) -> ScoringIndex {
+        self.last
+    }
+
+    /// The grid coverage index, as filled by the last [`Planner::plan`] that used it
+    /// ([`ScoringIndex::Grid`]).
     pub fn index(&self) -> &CoverageIndex {
         &self.index
+    }
+
+    /// The per-edge coverage index of road particles, as filled by the last
+    /// [`Planner::plan`] that used it ([`ScoringIndex::Segments`]).
+    pub fn segment_index(&self) -> &SegmentCoverageIndex {
+        &self.segment_index
     }
 }
 

@@ -20,7 +20,8 @@
 //! | [`detection::expected_detection_probability`], [`detection::DetectionFunction`] | expected probability of detection with a pluggable `D(x)` | eq. 17, eq. 19 |
 //! | [`ReachableRegion`] | the set reachable in one planning cycle and uniform-in-area candidate sampling | eq. 11, 3.3.2 |
 //! | [`CoverageIndex`] | fast exact weighted count of particles in a disc (per-row prefix sums over a fine grid); [`coverage_index::CloudBounds`] answers discs holding all particles or none without it; [`coverage_index::brute_force_weight_within`] is the reference | eq. 18-19 |
-//! | [`choose_destination`], [`Planner`] | best candidate by eq. 19, ties by eq. 20; one planning cycle with reusable buffers | eq. 18-20 |
+//! | [`SegmentCoverageIndex`] | the same count for particles on road edges: per-edge arc-length bins with prefix sums, cost per query independent of the particles inside | eq. 18-19 |
+//! | [`choose_destination`], [`Planner`] | best candidate by eq. 19, ties by eq. 20; one planning cycle with reusable buffers, choosing the index ([`ScoringIndex`]) | eq. 18-20 |
 //! | [`steering_mode`] | orbit (estimate in view) or fly to the destination ([steering](destination)) | 1, 3 |
 //!
 //! # Example: one planning cycle with road particles
@@ -87,12 +88,14 @@ pub mod motion;
 pub mod predictor;
 pub mod reachable;
 pub mod resample;
+pub mod segment_index;
 pub mod sensor;
 
 pub use coverage::coverage_probability;
 pub use coverage_index::CoverageIndex;
 pub use destination::{
-    Destination, DestinationKind, Planner, SteeringMode, choose_destination, steering_mode,
+    Destination, DestinationKind, Planner, ScoringIndex, SteeringMode, choose_destination,
+    steering_mode,
 };
 pub use detection::{AlwaysDetect, DetectionFunction, expected_detection_probability};
 pub use error::PredictError;
@@ -101,4 +104,5 @@ pub use predictor::{
     Estimate, ParticlePredictor, PredictorConfig, Reinitialisation, TargetPrior, UpdateReport,
 };
 pub use reachable::{ReachLimits, ReachableModel, ReachableRegion};
+pub use segment_index::SegmentCoverageIndex;
 pub use sensor::{Observation, SensorModel};

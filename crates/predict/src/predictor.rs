@@ -40,7 +40,7 @@ use standoff_targets::{RoadMotion, RoadNetwork, RoadPosition};
 
 use crate::error::{PredictError, finite, non_negative, positive};
 use crate::motion::FreeSpaceMotion;
-use crate::resample::{effective_sample_size, systematic_resample_into};
+use crate::resample::{effective_sample_size, ess_of_sums, systematic_resample_into};
 use crate::sensor::{Observation, SensorModel};
 
 /// The initial target information (section 3.3: "the UAV has been given the initial state
@@ -171,6 +171,9 @@ pub struct ParticlePredictor {
     config: PredictorConfig,
     scratch_idx: Vec<usize>,
     scratch_pos: Vec<DVec2>,
+    /// Effective sample size of `weights`, when known from the pass that normalised them
+    /// (`None`: compute it); reset by everything else that changes the weights.
+    ess_cache: Option<f64>,
 }
 
 fn validate(prior: &TargetPrior, config: &PredictorConfig) -> Result<(), PredictError> {
@@ -272,6 +275,7 @@ impl ParticlePredictor {
             config: *config,
             scratch_idx: Vec::new(),
             scratch_pos: Vec::new(),
+            ess_cache: None,
         };
         pf.redraw(prior.pos, prior.pos_std_m, prior.vel, rng);
         pf
@@ -328,6 +332,7 @@ impl ParticlePredictor {
             }
         }
         self.weights.fill(1.0 / n as f64);
+        self.ess_cache = None;
     }
 
     /// Number of particles.
@@ -358,6 +363,14 @@ impl ParticlePredictor {
         }
     }
 
+    /// The road network of road particles (`None` for free-space particles).
+    pub fn road_network(&self) -> Option<&RoadNetwork> {
+        match &self.kind {
+            Kind::Road { network, .. } => Some(network),
+            Kind::Free { .. } => None,
+        }
+    }
+
     /// The configuration in use.
     pub fn config(&self) -> &PredictorConfig {
         &self.config
@@ -365,7 +378,8 @@ impl ParticlePredictor {
 
     /// Effective sample size of the current weights, in `[1, N]`.
     pub fn effective_sample_size(&self) -> f64 {
-        effective_sample_size(&self.weights)
+        self.ess_cache
+            .unwrap_or_else(|| effective_sample_size(&self.weights))
     }
 
     /// Moves every particle by the motion model over `dt_s`. A `dt_s` that is not finite
@@ -450,6 +464,7 @@ impl ParticlePredictor {
             return Some(Reinitialisation::AroundMeasurement);
         }
         let inv_two_var = 0.5 / (sigma * sigma);
+        let mut total = 0.0;
         for (p, w) in self.pos.iter().zip(self.weights.iter_mut()) {
             if *w > 0.0 && (*p - uav_pos).length_squared() <= r2 {
                 // d2 >= best here, so the factor is in (0, 1]: no overflow.
@@ -458,9 +473,10 @@ impl ParticlePredictor {
             } else {
                 *w = 0.0;
             }
+            total += *w;
         }
         // The best particle keeps its positive weight, so the total is positive.
-        self.normalise();
+        self.normalise_by(total);
         None
     }
 
@@ -481,15 +497,24 @@ impl ParticlePredictor {
             .sum()
     }
 
-    /// Multiplies the weights of particles in view by `1 - P_d`.
-    fn apply_miss(&mut self, sensor: &SensorModel, uav_pos: DVec2) {
+    /// Multiplies the weights of particles in view by `1 - P_d` and divides all by
+    /// `total`, their sum after that ([`Self::weight_after_miss`], positive and finite), in
+    /// one pass; keeps the effective sample size as [`Self::normalise_by`] does. The
+    /// weights come out exactly as from multiplying, then normalising in a second pass.
+    fn apply_miss_normalised(&mut self, sensor: &SensorModel, uav_pos: DVec2, total: f64) {
         let r2 = sensor.fov_radius_m * sensor.fov_radius_m;
         let keep = 1.0 - sensor.detection_probability;
+        let inv = 1.0 / total;
+        let (mut sum, mut sum_sq) = (0.0, 0.0);
         for (p, w) in self.pos.iter().zip(self.weights.iter_mut()) {
             if (*p - uav_pos).length_squared() <= r2 {
                 *w *= keep;
             }
+            *w *= inv;
+            sum += *w;
+            sum_sq += *w * *w;
         }
+        self.ess_cache = Some(ess_of_sums(sum, sum_sq));
     }
 
     fn update_miss(
@@ -499,32 +524,40 @@ impl ParticlePredictor {
         rng: &mut Pcg64,
     ) -> Option<Reinitialisation> {
         let usable = |t: f64| t > 0.0 && t.is_finite();
-        if usable(self.weight_after_miss(sensor, uav_pos)) {
-            self.apply_miss(sensor, uav_pos);
-            self.normalise();
+        let total = self.weight_after_miss(sensor, uav_pos);
+        if usable(total) {
+            self.apply_miss_normalised(sensor, uav_pos, total);
             return None;
         }
         let before = self.estimate();
         let std = before.spread_m + sensor.fov_radius_m;
         self.redraw(before.mean, std, before.mean_vel, rng);
-        if usable(self.weight_after_miss(sensor, uav_pos)) {
-            self.apply_miss(sensor, uav_pos);
-            self.normalise();
+        let total = self.weight_after_miss(sensor, uav_pos);
+        if usable(total) {
+            self.apply_miss_normalised(sensor, uav_pos, total);
             Some(Reinitialisation::Widened)
         } else {
             Some(Reinitialisation::UniformWeights)
         }
     }
 
-    /// Divides the weights by their sum (equal weights if the sum is not positive/finite).
-    fn normalise(&mut self) {
-        let total: f64 = self.weights.iter().sum();
+    /// Divides the weights by `total`, their sum added in index order (equal weights if it
+    /// is not positive and finite), and keeps the effective sample size, summed in the same
+    /// pass exactly as [`effective_sample_size`] would.
+    fn normalise_by(&mut self, total: f64) {
         if total > 0.0 && total.is_finite() {
             let inv = 1.0 / total;
-            self.weights.iter_mut().for_each(|w| *w *= inv);
+            let (mut sum, mut sum_sq) = (0.0, 0.0);
+            for w in self.weights.iter_mut() {
+                *w *= inv;
+                sum += *w;
+                sum_sq += *w * *w;
+            }
+            self.ess_cache = Some(ess_of_sums(sum, sum_sq));
         } else {
             let n = self.weights.len() as f64;
             self.weights.fill(1.0 / n);
+            self.ess_cache = None;
         }
     }
 
@@ -553,6 +586,7 @@ impl ParticlePredictor {
             }
         }
         self.weights.fill(1.0 / n as f64);
+        self.ess_cache = None;
         self.scratch_idx = idx;
     }
 
@@ -575,24 +609,19 @@ impl ParticlePredictor {
         // far from the origin).
         let origin = self.pos.first().copied().unwrap_or(DVec2::ZERO);
         let (mut sum_w, mut sum_w2, mut sum_d, mut sum_d2) = (0.0, 0.0, DVec2::ZERO, 0.0);
-        for (&p, &w) in self.pos.iter().zip(&self.weights) {
+        let mut add = |p: DVec2, w: f64| {
             let d = p - origin;
             sum_w += w;
             sum_w2 += w * w;
             sum_d += w * d;
             sum_d2 += w * d.length_squared();
-        }
-        let usable = sum_w > 0.0 && sum_w.is_finite();
-        let (mean_rel, var) = if usable {
-            let m = sum_d / sum_w;
-            (m, sum_d2 / sum_w - m.length_squared())
-        } else {
-            (DVec2::ZERO, 0.0)
         };
+        // Velocity sums in the same pass (each sum still adds in index order).
         let mut mean_vel = DVec2::ZERO;
         match &self.kind {
             Kind::Free { vel, .. } => {
-                for (&v, &w) in vel.iter().zip(&self.weights) {
+                for ((&p, &w), &v) in self.pos.iter().zip(&self.weights).zip(vel) {
+                    add(p, w);
                     mean_vel += w * v;
                 }
             }
@@ -602,11 +631,20 @@ impl ParticlePredictor {
                 speed,
                 ..
             } => {
-                for ((lane, &s), &w) in lanes.iter().zip(speed).zip(&self.weights) {
+                let particles = self.pos.iter().zip(&self.weights).zip(lanes).zip(speed);
+                for (((&p, &w), lane), &s) in particles {
+                    add(p, w);
                     mean_vel += (w * s) * network.direction(lane);
                 }
             }
         }
+        let usable = sum_w > 0.0 && sum_w.is_finite();
+        let (mean_rel, var) = if usable {
+            let m = sum_d / sum_w;
+            (m, sum_d2 / sum_w - m.length_squared())
+        } else {
+            (DVec2::ZERO, 0.0)
+        };
         Estimate {
             mean: origin + mean_rel,
             mean_vel: if usable {

@@ -18,6 +18,13 @@ pub fn effective_sample_size(weights: &[f64]) -> f64 {
     let (sum, sum_sq) = weights
         .iter()
         .fold((0.0, 0.0), |(s, q), &w| (s + w, q + w * w));
+    ess_of_sums(sum, sum_sq)
+}
+
+/// The effective sample size from the weights' sum and sum of squares, both added in index
+/// order from `0.0` (as [`effective_sample_size`] does); `0` when either is not finite and
+/// positive.
+pub(crate) fn ess_of_sums(sum: f64, sum_sq: f64) -> f64 {
     let usable = |x: f64| x.is_finite() && x > 0.0;
     if !(usable(sum) && usable(sum_sq)) {
         return 0.0;

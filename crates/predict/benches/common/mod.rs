@@ -271,15 +271,16 @@ pub fn describe(name: &str, base: &Cycle) {
     let cell = format!("{cell:.3}");
     eprintln!(
         "{name}: N = {}, M = {M}, spread {:.1} m, ESS {:.0}, candidate scores {min:.3}..{max:.3}, \
-         grid {nx} x {ny} of {cell} m, same pick as brute force: {}",
+         planner index {:?} (grid would be {nx} x {ny} of {cell} m), same pick as brute force: {}",
         c.pf.len(),
         est.spread_m,
         est.ess,
+        planner.scoring_index(),
         dest == dest_brute
     );
 }
 
-/// The three scenarios, named.
+/// The four scenarios, named.
 pub fn scenarios() -> [(&'static str, Cycle); 4] {
     [
         ("road_tracking", road_cycle(false)),

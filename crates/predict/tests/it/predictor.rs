@@ -8,7 +8,7 @@ use rand_pcg::Pcg64;
 use standoff_predict::coverage_index::brute_force_weight_within;
 use standoff_predict::{
     FreeSpaceMotion, Observation, ParticlePredictor, Planner, PredictorConfig, ReachLimits,
-    ReachableModel, ReachableRegion, Reinitialisation, SensorModel, TargetPrior,
+    ReachableModel, ReachableRegion, Reinitialisation, ScoringIndex, SensorModel, TargetPrior,
     choose_destination,
 };
 use standoff_targets::{RoadWalker, TargetModel};
@@ -320,6 +320,8 @@ fn planner_choice_equals_brute_force_choice() {
         let mut planner = Planner::new();
         let mut rng_a = Pcg64::seed_from_u64(100 + k as u64);
         let chosen = planner.plan(&pf, &region, 200, fov, &mut rng_a).unwrap();
+        // Road particles on a few streets: scored per edge unless the box decides.
+        assert_ne!(planner.scoring_index(), ScoringIndex::Grid, "uav {uav}");
         let mut rng_b = Pcg64::seed_from_u64(100 + k as u64);
         let candidates = region.sample(200, &mut rng_b);
         assert_eq!(candidates, planner.candidates());
@@ -367,9 +369,10 @@ fn planner_skips_the_index_when_every_view_holds_the_whole_cloud() {
     let mut planner = Planner::new();
     let chosen = planner.plan(&pf, &region, 100, 80.0, &mut rng).unwrap();
     assert!(
-        planner.index().is_empty(),
-        "the index should not have been built"
+        planner.index().is_empty() && planner.segment_index().is_empty(),
+        "no index should have been built"
     );
+    assert_eq!(planner.scoring_index(), ScoringIndex::BoundsOnly);
     assert_eq!(chosen.score, 1.0);
     // All candidates tie at 1: eq. 20 picks the one nearest the UAV.
     let nearest = planner
@@ -383,4 +386,38 @@ fn planner_skips_the_index_when_every_view_holds_the_whole_cloud() {
     })
     .unwrap();
     assert_eq!(chosen.index, brute.index);
+}
+
+#[test]
+fn planner_uses_the_grid_for_road_particles_on_many_edges() {
+    // A 12 x 12 grid of 50 m blocks (265 edges) and a wide prior: particles on more edges
+    // than the per-edge index takes.
+    let net = street_grid(12, 50.0);
+    let mut rng = Pcg64::seed_from_u64(12);
+    let pf = ParticlePredictor::road(
+        net,
+        motion(),
+        &prior(DVec2::new(275.0, 275.0), 200.0),
+        &config(20_000),
+        &mut rng,
+    )
+    .unwrap();
+    let limits = ReachLimits {
+        speed_min_m_s: 10.0,
+        speed_max_m_s: 14.0,
+        turn_rate_max_rad_s: 0.5,
+        min_turn_radius_m: None,
+    };
+    let uav = DVec2::new(250.0, 250.0);
+    let region =
+        ReachableRegion::new(uav, 0.3, limits, 1.0, ReachableModel::HeadingThenMove).unwrap();
+    let mut planner = Planner::new();
+    let chosen = planner.plan(&pf, &region, 100, 80.0, &mut rng).unwrap();
+    assert_eq!(planner.scoring_index(), ScoringIndex::Grid);
+    let brute = choose_destination(planner.candidates(), uav, |c| {
+        brute_force_weight_within(pf.positions(), pf.weights(), c, 80.0)
+    })
+    .unwrap();
+    assert_eq!(chosen.index, brute.index);
+    assert!((chosen.score - brute.score).abs() < 1e-12);
 }
