@@ -11,16 +11,12 @@ use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec2;
-use standoff_benches::{LAWS, guidance_inputs, law};
+use standoff_benches::{LAWS, fixed_guidance_input, guidance_inputs, law};
 use standoff_guidance::GuidanceLaw;
 
 fn bench_guidance(c: &mut Criterion) {
     let inputs = guidance_inputs(1024);
-    let fixed = inputs
-        .iter()
-        .copied()
-        .find(|i| i.rel_pos.length() > 150.0)
-        .unwrap_or(inputs[0]);
+    let fixed = fixed_guidance_input();
     let mut group = c.benchmark_group("command");
     for key in LAWS {
         let l = law(key);

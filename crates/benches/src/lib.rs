@@ -108,6 +108,17 @@ pub fn guidance_inputs(n: usize) -> Vec<GuidanceInput> {
         .collect()
 }
 
+/// The fixed input of the one-command benches: the first of [`guidance_inputs`] more than
+/// 150 m from the target (outside the standoff circle, so T+LVFG runs its TVFG branch).
+pub fn fixed_guidance_input() -> GuidanceInput {
+    let inputs = guidance_inputs(1024);
+    inputs
+        .iter()
+        .copied()
+        .find(|i| i.rel_pos.length() > 150.0)
+        .unwrap_or(inputs[0])
+}
+
 /// The whole-scenario bench: one UAV flying `law` for `steps` steps of 1 s against a
 /// target moving at 5 m/s, 2 m/s wind; `[sweep]` adds `seeds` seeds and, when
 /// `with_grid`, a grid over two laws and two speeds.

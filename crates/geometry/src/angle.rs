@@ -3,7 +3,7 @@
 //! Angles are in radians, counter-clockwise from east (+x), as everywhere in `standoff`.
 
 use glam::DVec2;
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
 /// Wraps an angle in radians to the half-open interval (-pi, pi].
 ///
@@ -89,6 +89,11 @@ pub fn heading_vec(theta: f64) -> DVec2 {
 
 /// Angle of vector `v` in radians CCW from east, in (-pi, pi] (the inverse of [`heading_vec`]).
 ///
+/// This is `atan2(v.y, v.x)`, evaluated with Moshier's Cephes `atan` (octant reduction
+/// and a degree 4/5 rational in the square of the reduced argument) rather than libm's:
+/// within about 1 ulp of `f64::atan2` (tested against it to `2 eps |angle|`), and about
+/// twice the throughput, which matters because every guidance command ends in it.
+///
 /// Degenerate input: the zero vector, and any vector with a NaN component, give `0.0`;
 /// `atan2`'s `-pi` (for `y = -0.0`, `x < 0`) is returned as `pi` so the range stays (-pi, pi].
 /// Infinite components follow `atan2` (e.g. `(inf, inf)` gives pi/4).
@@ -106,7 +111,11 @@ pub fn angle_of(v: DVec2) -> f64 {
         // Also catches signed zeros, for which atan2 would give 0, pi or -pi.
         return 0.0;
     }
-    let a = v.y.atan2(v.x);
+    let a = if v.is_finite() {
+        atan2_cephes(v.y, v.x)
+    } else {
+        v.y.atan2(v.x)
+    };
     if a.is_nan() {
         0.0
     } else if a <= -PI {
@@ -116,11 +125,55 @@ pub fn angle_of(v: DVec2) -> f64 {
     }
 }
 
+/// `atan2(y, x)` for finite `(x, y)`, not both zero: Cephes `atan` (S. L. Moshier, Cephes
+/// Math Library, `atan.c`), applied to the first-octant argument formed directly from `|x|`
+/// and `|y|` (one division), then mapped to the quadrant. The result lies in [-pi, pi].
+fn atan2_cephes(y: f64, x: f64) -> f64 {
+    // tan(3 pi / 8), and the part of pi / 2 that the f64 constant misses.
+    const TAN_3PI_8: f64 = 2.414_213_562_373_095;
+    const MORE_BITS: f64 = 6.123_233_995_736_766e-17;
+    const P: [f64; 5] = [
+        -8.750_608_600_031_904e-1,
+        -1.615_753_718_733_365e1,
+        -7.500_855_792_314_705e1,
+        -1.228_866_684_490_136e2,
+        -6.485_021_904_942_025e1,
+    ];
+    const Q: [f64; 5] = [
+        2.485_846_490_142_306e1,
+        1.650_270_098_316_988_5e2,
+        4.328_810_604_912_902_5e2,
+        4.853_903_996_359_137e2,
+        1.945_506_571_482_614e2,
+    ];
+    let (ax, ay) = (x.abs(), y.abs());
+    // atan(ay / ax) = base + atan(t), |t| <= tan(pi / 8) or <= 0.66.
+    let (base, t, more) = if ay > TAN_3PI_8 * ax {
+        (FRAC_PI_2, -ax / ay, MORE_BITS)
+    } else if ay <= 0.66 * ax {
+        (0.0, ay / ax, 0.0)
+    } else {
+        (FRAC_PI_4, (ay - ax) / (ay + ax), 0.5 * MORE_BITS)
+    };
+    // P(z) (degree 4) and Q(z) (monic, degree 5) by Estrin's scheme: half the dependent
+    // steps of Horner's.
+    let z = t * t;
+    let z2 = z * z;
+    let p = (P[0] * z2 + (P[1] * z + P[2])) * z2 + (P[3] * z + P[4]);
+    let q = (z + Q[0]) * (z2 * z2) + ((Q[1] * z + Q[2]) * z2 + (Q[3] * z + Q[4]));
+    let first_quadrant = base + (t * (z * p / q) + t + more);
+    let upper = if x < 0.0 {
+        PI - first_quadrant
+    } else {
+        first_quadrant
+    };
+    if y < 0.0 { -upper } else { upper }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use approx::assert_abs_diff_eq;
-    use std::f64::consts::FRAC_PI_2;
 
     #[test]
     fn wrap_angle_maps_into_half_open_range() {
@@ -176,6 +229,48 @@ mod tests {
             assert_abs_diff_eq!(angle_of(v), wrap_angle(theta), epsilon = 1e-12);
         }
         assert_eq!(heading_vec(f64::NAN), DVec2::X);
+    }
+
+    #[test]
+    fn angle_of_matches_libm_atan2_to_an_ulp() {
+        // Directions all around (every octant and the reduction boundaries 0.66 and
+        // tan(3 pi / 8)), at lengths from 1e-300 to 1e300.
+        let mut worst_ulps = 0.0f64;
+        for k in 0..100_000 {
+            let theta = (k as f64 * 0.618_033_988_749_894_8).fract() * TAU - PI;
+            let len = 10f64.powf((k as f64 * 0.754_877_666_246_692_7).fract() * 600.0 - 300.0);
+            let v = DVec2::new(len * theta.cos(), len * theta.sin());
+            let a = angle_of(v);
+            let libm = v.y.atan2(v.x);
+            let libm = if libm <= -PI { PI } else { libm };
+            let ulps = (a - libm).abs() / (libm.abs() * f64::EPSILON).max(f64::MIN_POSITIVE);
+            worst_ulps = worst_ulps.max(ulps);
+        }
+        for (y, x) in [
+            (0.66, 1.0),
+            (2.414_213_562_373_095, 1.0),
+            (1.0, 1.0),
+            (1.0, 0.0),
+        ] {
+            for (sy, sx) in [(1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)] {
+                let v = DVec2::new(sx * x, sy * y);
+                assert_abs_diff_eq!(
+                    angle_of(v),
+                    v.y.atan2(v.x),
+                    epsilon = 2.0 * f64::EPSILON * PI
+                );
+            }
+        }
+        assert!(worst_ulps <= 2.0, "worst {worst_ulps} ulp");
+        assert_eq!(angle_of(DVec2::new(1.0, 0.0)), 0.0);
+        assert_eq!(angle_of(DVec2::new(-1.0, 0.0)), PI);
+        assert_eq!(angle_of(DVec2::new(0.0, 1.0)), FRAC_PI_2);
+        assert_eq!(angle_of(DVec2::new(-1e300, -1e-300)), PI);
+        assert_abs_diff_eq!(
+            angle_of(DVec2::splat(f64::INFINITY)),
+            FRAC_PI_4,
+            epsilon = 1e-15
+        );
     }
 
     #[test]

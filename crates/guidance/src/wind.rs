@@ -40,7 +40,9 @@ pub struct HeadingSolution {
 /// `drift_vel = c_par u + c_perp u_perp`. The relative speed along the course is
 /// `s = c_par + sqrt(V^2 - c_perp^2)` and the air velocity is `s u - drift_vel`; the
 /// course is feasible when `|c_perp| <= V` and `s > 0`. This always holds when
-/// `|drift_vel| < V`.
+/// `|drift_vel| < V`. A drift as fast as the UAV (`|drift_vel| = V` to within 8 ulp of
+/// `V^2`) with a component against the course gives `s = 0` exactly, and rounding alone
+/// would decide the sign: it counts as infeasible.
 ///
 /// **Infeasible course (best effort).** Then `|drift_vel| >= V` and the reachable
 /// relative-velocity directions form a cone about `drift_vel` with half-angle
@@ -68,6 +70,7 @@ pub struct HeadingSolution {
 /// let sol = solve_heading(DVec2::Y, DVec2::new(15.0, 0.0), 10.0, 0.0);
 /// assert!(!sol.feasible && sol.heading_rad.is_finite());
 /// ```
+#[inline]
 pub fn solve_heading(
     course_dir: DVec2,
     drift_vel: DVec2,
@@ -87,28 +90,18 @@ pub fn solve_heading(
         0.0
     };
     let fallback = wrap_angle(fallback_heading_rad);
-    let fallback_vel = speed * heading_vec(fallback) + drift;
-    let u = if course_dir.is_finite() {
-        // Pre-scale so that huge and subnormal directions normalise too.
-        let m = course_dir.x.abs().max(course_dir.y.abs());
-        if m > 0.0 {
-            (course_dir / m).normalize_or_zero()
-        } else {
-            DVec2::ZERO
-        }
-    } else {
-        DVec2::ZERO
-    };
+    // Only the degenerate branches use it: computed there, not on the common path.
+    let fallback_vel = || speed * heading_vec(fallback) + drift;
+    let u = unit_or_zero(course_dir);
     if u == DVec2::ZERO {
         return HeadingSolution {
             heading_rad: fallback,
-            rel_vel: fallback_vel,
+            rel_vel: fallback_vel(),
             feasible: true,
         };
     }
-    // Work in units of the largest speed involved so nothing overflows.
-    let scale = speed.max(drift.x.abs()).max(drift.y.abs());
-    if scale == 0.0 {
+    let largest = speed.max(drift.x.abs()).max(drift.y.abs());
+    if largest == 0.0 {
         // No air speed and no drift: the UAV cannot move at all.
         return HeadingSolution {
             heading_rad: fallback,
@@ -116,13 +109,27 @@ pub fn solve_heading(
             feasible: false,
         };
     }
-    let v = speed / scale; // in [0, 1]
-    let c = drift / scale; // components in [-1, 1]
+    // Work in units of the largest speed involved when squares could overflow or
+    // underflow; ordinary speeds are used as they are (scale 1, no rounding).
+    let scale = if (MODERATE_MIN..=MODERATE_MAX).contains(&largest) {
+        1.0
+    } else {
+        largest
+    };
+    let (v, c) = if scale == 1.0 {
+        (speed, drift)
+    } else {
+        (speed / scale, drift / scale)
+    };
     let c_par = c.dot(u);
     let c_perp = c.dot(u.perp());
     if c_perp.abs() <= v {
         let along = c_par + ((v - c_perp.abs()) * (v + c_perp.abs())).sqrt();
-        if along > 0.0 {
+        // A drift as fast as the UAV (to within 8 ulp in squared speed) against the
+        // course leaves no relative speed along it: infeasible, whatever the rounding.
+        let no_progress =
+            c_par < 0.0 && (v * v - c.length_squared()).abs() <= 8.0 * f64::EPSILON * (v * v);
+        if along > 0.0 && !no_progress {
             let heading_rad = if v == 0.0 {
                 fallback // the drift alone carries the UAV along the course
             } else {
@@ -139,7 +146,7 @@ pub fn solve_heading(
     if v == 0.0 {
         return HeadingSolution {
             heading_rad: fallback,
-            rel_vel: fallback_vel,
+            rel_vel: fallback_vel(),
             feasible: false,
         };
     }
@@ -156,12 +163,40 @@ pub fn solve_heading(
     }
 }
 
+/// Magnitudes whose squares neither overflow nor lose precision to underflow: within
+/// this range vectors are normalised and speeds combined directly, outside it after
+/// scaling by the largest component.
+const MODERATE_MIN: f64 = 1e-140;
+const MODERATE_MAX: f64 = 1e140;
+
+/// `dir / |dir|`, or zero when `dir` is zero or not finite; huge and subnormal
+/// directions are pre-scaled so that they normalise too. A direction that is already a
+/// unit vector to within `1e-14` in squared length (the laws' fields are) is returned
+/// as it is.
+fn unit_or_zero(dir: DVec2) -> DVec2 {
+    if (dir.length_squared() - 1.0).abs() <= 1e-14 {
+        return dir;
+    }
+    if !dir.is_finite() {
+        return DVec2::ZERO;
+    }
+    let m = dir.x.abs().max(dir.y.abs());
+    if (MODERATE_MIN..=MODERATE_MAX).contains(&m) {
+        dir.normalize()
+    } else if m > 0.0 {
+        (dir / m).normalize_or_zero()
+    } else {
+        DVec2::ZERO
+    }
+}
+
 /// The command that makes the relative velocity follow `course_dir` (eq. 9-10) at the
 /// UAV's current speed clamped to its limits (the laws never change speed): the heading
 /// of [`solve_heading`] with `drift_vel = wind_vel - target_vel` and the current heading
 /// as fallback.
 ///
 /// Edges: as [`solve_heading`]; a zero `course_dir` keeps the current heading.
+#[inline]
 pub fn follow_course(course_dir: DVec2, input: &GuidanceInput) -> GuidanceCommand {
     let speed = input.limits.clamp_speed(input.uav.speed_m_s);
     let sol = solve_heading(
@@ -219,6 +254,23 @@ mod tests {
         assert!(sol.feasible);
         assert_abs_diff_eq!(sol.rel_vel.y, 0.0, epsilon = 1e-12);
         assert_abs_diff_eq!(sol.rel_vel.x, 40.0, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn drift_equal_to_speed_against_the_course_is_infeasible_for_any_rounding() {
+        // |drift| = V exactly: every course with an upwind component gives a relative
+        // speed of exactly zero along it; rounding must not decide the flag.
+        for k in 0..360 {
+            let toward = (k as f64).to_radians();
+            let drift = 14.0 * heading_vec(toward);
+            for j in 1..36 {
+                let course = heading_vec(toward + std::f64::consts::FRAC_PI_2 + j as f64 * 0.0873);
+                if course.dot(drift) < -1e-9 {
+                    let sol = solve_heading(course, drift, 14.0, 0.0);
+                    assert!(!sol.feasible, "toward {k} deg, course {j}: {sol:?}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -56,8 +56,8 @@ impl GuidanceLaw for TPlusLvfg {
     /// assert!((law.field(DVec2::new(30.0, 0.0)) - DVec2::Y).length() < 1e-15);
     /// ```
     fn field(&self, rel_pos: DVec2) -> DVec2 {
-        match self.tvfg.tangent_point(rel_pos) {
-            Some(t) => (t - rel_pos).normalize_or_zero(),
+        match self.tvfg.tangent_course(rel_pos) {
+            Some((course, _)) => course,
             None => lvfg_field(rel_pos, self.tvfg.radius_m(), self.tvfg.direction()),
         }
     }
@@ -65,12 +65,13 @@ impl GuidanceLaw for TPlusLvfg {
     /// TVFG's command outside, LVFG's (wind triangle along its field) inside and on the
     /// circle.
     fn command(&self, input: &GuidanceInput) -> GuidanceCommand {
-        self.tvfg.command_outside(input).unwrap_or_else(|| {
-            follow_course(
+        match self.tvfg.tangent_course(input.rel_pos) {
+            Some((u, tangent_len)) => self.tvfg.command_along(input, u, tangent_len),
+            None => follow_course(
                 lvfg_field(input.rel_pos, self.tvfg.radius_m(), self.tvfg.direction()),
                 input,
-            )
-        })
+            ),
+        }
     }
 
     fn radius_m(&self) -> f64 {

@@ -90,18 +90,68 @@ impl Tvfg {
         })
     }
 
-    /// Command outside the circle, `None` inside or on it.
-    pub(crate) fn command_outside(&self, input: &GuidanceInput) -> Option<GuidanceCommand> {
-        let p = input.rel_pos;
-        let t = self.tangent_point(p)?;
-        let u = (t - p).normalize_or_zero();
+    /// Unit course from `rel_pos` toward the tangent point (eq. 5-7) and the distance to
+    /// that point, if `rel_pos` is outside the circle (`None` inside, on it, or for
+    /// non-finite input).
+    ///
+    /// With `d = rel_pos`, `D = |d|^2` and the tangent length `L = sqrt(D - R^2)`, eq. 5
+    /// gives `t - d = (L / D) (-L d +- R perp(d))`, and `|-L d +- R perp(d)| = D`; so the
+    /// course is `(-L d +- R perp(d)) / D` (the sign is the orbit direction's) and the
+    /// distance is `L`: one square root and one division, independent of each other.
+    /// Positions too large or too small to square fall back to [`tangent_points`]'
+    /// scaled form.
+    ///
+    /// ```
+    /// use glam::DVec2;
+    /// use standoff_guidance::{OrbitDirection, Tvfg};
+    /// let law = Tvfg::new(30.0, OrbitDirection::Ccw);
+    /// let (course, len) = law.tangent_course(DVec2::new(50.0, 0.0)).unwrap();
+    /// assert!((len - 40.0).abs() < 1e-12); // 30-40-50 triangle
+    /// assert!((course - DVec2::new(-0.8, 0.6)).length() < 1e-15);
+    /// assert!(law.tangent_course(DVec2::new(30.0, 0.0)).is_none()); // on the circle
+    /// ```
+    #[inline]
+    pub fn tangent_course(&self, rel_pos: DVec2) -> Option<(DVec2, f64)> {
+        let dist_sq = rel_pos.length_squared();
+        let r_sq = self.radius_m * self.radius_m;
+        if !(1e-280..=1e280).contains(&dist_sq) || r_sq > 1e280 {
+            // Scaled by the largest component so that squares neither overflow nor vanish.
+            let to_t = self.tangent_point(rel_pos)? - rel_pos;
+            let m = to_t.x.abs().max(to_t.y.abs());
+            if !(m > 0.0 && m.is_finite()) {
+                return Some((DVec2::ZERO, m));
+            }
+            let unit_ish = to_t / m;
+            return Some((unit_ish.normalize(), m * unit_ish.length()));
+        }
+        if dist_sq <= r_sq {
+            return None;
+        }
+        let tangent_len = (dist_sq - r_sq).sqrt();
+        let inv_dist_sq = 1.0 / dist_sq;
+        let course = (rel_pos * -tangent_len
+            + rel_pos.perp() * (self.direction.sign() * self.radius_m))
+            * inv_dist_sq;
+        Some((course, tangent_len))
+    }
+
+    /// Command outside the circle, given the [`Tvfg::tangent_course`] `(u, tangent_len)`
+    /// at `input.rel_pos`: the wind-triangle heading along `u`, with the
+    /// [`TangentAim::ChordMidpoint`] correction when that aim is chosen and applies.
+    #[inline]
+    pub(crate) fn command_along(
+        &self,
+        input: &GuidanceInput,
+        u: DVec2,
+        tangent_len: f64,
+    ) -> GuidanceCommand {
         let cmd = follow_course(u, input);
         if self.aim == TangentAim::ChordMidpoint && cmd.feasible {
-            if let Some(better) = self.chord_midpoint(input, p, (t - p).length(), u, cmd) {
-                return Some(better);
+            if let Some(better) = self.chord_midpoint(input, input.rel_pos, tangent_len, u, cmd) {
+                return better;
             }
         }
-        Some(cmd)
+        cmd
     }
 
     /// [`TangentAim::ChordMidpoint`] correction, or `None` when it does not apply
@@ -180,15 +230,17 @@ impl GuidanceLaw for Tvfg {
     /// assert_eq!(law.field(DVec2::new(10.0, 0.0)), DVec2::ZERO);
     /// ```
     fn field(&self, rel_pos: DVec2) -> DVec2 {
-        self.tangent_point(rel_pos)
-            .map_or(DVec2::ZERO, |t| (t - rel_pos).normalize_or_zero())
+        self.tangent_course(rel_pos)
+            .map_or(DVec2::ZERO, |(course, _)| course)
     }
 
     /// Outside: the wind-triangle heading along the field (with the [`TangentAim`]
     /// correction if chosen). Inside or on the circle: the current heading.
     fn command(&self, input: &GuidanceInput) -> GuidanceCommand {
-        self.command_outside(input)
-            .unwrap_or_else(|| keep_heading(input))
+        match self.tangent_course(input.rel_pos) {
+            Some((u, tangent_len)) => self.command_along(input, u, tangent_len),
+            None => keep_heading(input),
+        }
     }
 
     fn radius_m(&self) -> f64 {
@@ -225,6 +277,36 @@ mod tests {
             // Continuing along the circle at t goes in the orbit direction.
             let orbit_tangent = dir.sign() * t.perp() / 30.0;
             assert_abs_diff_eq!((f - orbit_tangent).length(), 0.0, epsilon = 1e-12);
+        }
+    }
+
+    #[test]
+    fn tangent_course_is_the_unit_vector_to_the_eq5_point() {
+        // The fast form (-L p +- R perp(p)) / |p|^2 against eq. 5's point, all around, from
+        // just outside the circle to far away, and through the scaled fallback (huge and
+        // tiny positions).
+        for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
+            let law = Tvfg::new(30.0, dir);
+            for k in 0..400 {
+                let angle = k as f64 * 0.157;
+                let dist = 30.0 * (1.0 + 1e-9) + (k as f64).powi(3) * 0.05;
+                let p = dist * DVec2::from_angle(angle);
+                let t = law.tangent_point(p).unwrap();
+                let (course, len) = law.tangent_course(p).unwrap();
+                assert_abs_diff_eq!(len, (t - p).length(), epsilon = 1e-9 * dist);
+                assert_abs_diff_eq!(course.length(), 1.0, epsilon = 1e-14);
+                if len > 1e-3 {
+                    let expect = (t - p).normalize();
+                    assert_abs_diff_eq!((course - expect).length(), 0.0, epsilon = 1e-12);
+                }
+            }
+            for p in [DVec2::new(1e200, -3e199), DVec2::new(-1e-200, 1e-200)] {
+                let small = Tvfg::new(1e-201, dir);
+                let (course, _) = small.tangent_course(p).unwrap();
+                assert_abs_diff_eq!(course.length(), 1.0, epsilon = 1e-12);
+            }
+            assert!(law.tangent_course(DVec2::new(0.0, 30.0)).is_none());
+            assert!(law.tangent_course(DVec2::new(f64::NAN, 40.0)).is_none());
         }
     }
 
