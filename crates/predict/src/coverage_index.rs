@@ -152,9 +152,12 @@ pub struct CoverageIndex {
 }
 
 /// Whether a particle takes part in coverage: finite position and finite positive weight.
+/// (`x - x` is `0` exactly for finite `x` and NaN otherwise: fewer instructions than
+/// `is_finite`, which matters in the passes over every particle.)
 #[inline]
+#[allow(clippy::eq_op)] // `x - x` is the point: 0 for finite x, NaN otherwise.
 pub(crate) fn usable(p: DVec2, w: f64) -> bool {
-    p.is_finite() && w.is_finite() && w > 0.0
+    ((p.x - p.x) + (p.y - p.y) == 0.0) & (w > 0.0) & (w < f64::INFINITY)
 }
 
 /// One disc query: centre, squared radius and its classification bounds.
@@ -773,6 +776,30 @@ mod tests {
             let r = rng.random_range(0.0..40.0);
             let brute = brute_force_weight_within(&pts, &w, c, r);
             assert_abs_diff_eq!(index.weight_within(c, r), brute, epsilon = 1e-9);
+        }
+    }
+
+    #[test]
+    fn usable_is_finite_position_and_finite_positive_weight() {
+        let values = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            1e308,
+            f64::MIN_POSITIVE,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        for &x in &values {
+            for &y in &values {
+                for &w in &values {
+                    let p = DVec2::new(x, y);
+                    let expected = p.is_finite() && w.is_finite() && w > 0.0;
+                    assert_eq!(usable(p, w), expected, "{p} {w}");
+                }
+            }
         }
     }
 

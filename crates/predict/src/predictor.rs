@@ -189,6 +189,9 @@ fn validate(prior: &TargetPrior, config: &PredictorConfig) -> Result<(), Predict
     Ok(())
 }
 
+/// Entries of the lane-direction cache of [`ParticlePredictor::estimate`].
+const DIRECTION_CACHE: usize = 32;
+
 /// Replaces `v` by `v[idx[k]]`, using `scratch` as the second buffer.
 fn gather<T: Copy>(v: &mut Vec<T>, scratch: &mut Vec<T>, idx: &[usize]) {
     scratch.clear();
@@ -631,10 +634,17 @@ impl ParticlePredictor {
                 speed,
                 ..
             } => {
+                // A lane's direction depends on its index only: a small direct-mapped cache
+                // of `network.direction` (a call per particle otherwise).
+                let mut cache = [(usize::MAX, DVec2::ZERO); DIRECTION_CACHE];
                 let particles = self.pos.iter().zip(&self.weights).zip(lanes).zip(speed);
                 for (((&p, &w), lane), &s) in particles {
                     add(p, w);
-                    mean_vel += (w * s) * network.direction(lane);
+                    let slot = &mut cache[lane.lane() % DIRECTION_CACHE];
+                    if slot.0 != lane.lane() {
+                        *slot = (lane.lane(), network.direction(lane));
+                    }
+                    mean_vel += (w * s) * slot.1;
                 }
             }
         }
