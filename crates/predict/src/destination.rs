@@ -210,7 +210,9 @@ pub enum ScoringIndex {
 /// picks by eq. 20.
 ///
 /// The index is skipped when the particles' bounding box alone decides every candidate
-/// ([`CloudBounds`]). Otherwise road particles on at most [`SEGMENT_INDEX_MAX_EDGES`]
+/// ([`CloudBounds`]); the pass computing the box is itself skipped when every 16th particle
+/// already shows a candidate whose view holds some particles but not all (the box could
+/// not decide that one). Otherwise road particles on at most [`SEGMENT_INDEX_MAX_EDGES`]
 /// edges go into a [`SegmentCoverageIndex`] (per-edge arc-length bins: the cost of a query
 /// does not depend on how densely the particles crowd the streets), all others into a
 /// [`CoverageIndex`] grid. Both are exact, so the choice affects speed only.

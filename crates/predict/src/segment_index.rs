@@ -14,9 +14,10 @@
 //! segment's line, zero up to rounding for road particles). The particles are sorted, by a
 //! counting sort, into equal bins of `t` over each segment (about `count /`
 //! [`PARTICLES_PER_BIN`] bins for a segment holding `count` particles), segment after
-//! segment, and a prefix sum of weight is kept over that order. Building costs two passes
-//! over the particles plus the scatter of the sort; nothing depends on the particles' `t`
-//! range, so no statistics are gathered per particle.
+//! segment, and a prefix sum of weight is kept over that order. Building is a pass over
+//! every 16th particle (to size the bins), a pass computing every particle's bin, the
+//! scatter of the counting sort and the prefix sums; the bins span the whole segment, so no
+//! statistics of the particles' `t` are needed.
 //!
 //! A disc of centre `c` and radius `r` meets the line of a segment in a chord: with `t_c`
 //! the projection of `c` and `h` its distance from the line, the particles with
@@ -35,9 +36,9 @@
 //!
 //! A particle counts when `(p - c).length_squared() <= r * r`, exactly the test of
 //! [`brute_force_weight_within`](crate::coverage_index::brute_force_weight_within), on the
-//! particle's stored position. Each segment has a tolerance `m` of `1e-9` of its largest
-//! end-point coordinate plus its length, many orders of magnitude above the rounding of
-//! `t`, `e`, the bin assignment and the chord. A particle goes into the segment's bins only
+//! particle's stored position. Each segment has a tolerance
+//! `m = 1e-9 (1 + largest |end-point coordinate| + length)`, many orders of magnitude above
+//! the rounding of `t`, `e`, the bin assignment and the chord. A particle goes into the segment's bins only
 //! if `|e| <= m` and `-m <= t <= length + m`; any other one (off its segment, a segment key
 //! out of range, a degenerate segment) joins a *loose* list that every query tests one by
 //! one, so the result stays exact whatever the caller's keys say (only slower). A bin
@@ -45,9 +46,9 @@
 //! bin's `t` range widened by `2 m` lies inside the disc of radius squared shrunk by a
 //! relative `1e-12` (a slack of at least `m` beyond where its particles can be, in both
 //! directions); bins that may meet the disc are found the same way with the radius squared
-//! grown by `1e-12`; all others are outside. So every particle of an inside bin passes the exact
-//! test in floating point too, and the result equals the brute-force sum up to the order of
-//! the floating-point additions.
+//! grown by `1e-12`; all others are outside. So every particle of an inside bin passes the
+//! exact test in floating point too, and the result equals the brute-force sum up to the
+//! order of the floating-point additions.
 
 use glam::DVec2;
 
