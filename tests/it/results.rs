@@ -221,6 +221,46 @@ fn fig06_07_table() -> String {
     )
 }
 
+/// The measured tlvfg-plus table (issue 9): one row per `scenarios/plus-*.toml`, T+LVFG
+/// (UAV `tlvfg`) and tlvfg-plus (UAV `plus`) side by side.
+fn plus_table() -> String {
+    let mut t = String::from(
+        "| scenario | standoff_rms_m T+LVFG | standoff_rms_m plus | fov_fraction T+LVFG | fov_fraction plus | fov after orbit T+LVFG | fov after orbit plus | time_to_orbit_s T+LVFG | time_to_orbit_s plus | final range T+LVFG | final range plus |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    let num = |x: Option<f64>, decimals: usize| {
+        x.map_or_else(|| "null".to_owned(), |v| format!("{v:.decimals$}"))
+    };
+    for file in scenarios("plus-") {
+        let v = run_json(&file);
+        let name = v["name"].as_str().unwrap_or("?");
+        let blocks = uav_blocks(&v);
+        let uav = |n: &str| {
+            blocks
+                .iter()
+                .copied()
+                .find(|b| b["name"].as_str() == Some(n))
+                .unwrap_or_else(|| panic!("{file}: no UAV named {n}"))
+        };
+        let (paper, plus) = (uav("tlvfg"), uav("plus"));
+        let mut row = format!("| {} |", name.trim_start_matches("plus-"));
+        for (key, decimals) in [
+            ("standoff_rms_m", 2),
+            ("fov_fraction", 3),
+            ("fov_fraction_after_orbit", 3),
+            ("time_to_orbit_s", 0),
+            ("final_range_m", 1),
+        ] {
+            for block in [paper, plus] {
+                row.push_str(&format!(" {} |", num(metric(block, key), decimals)));
+            }
+        }
+        t.push_str(&row);
+        t.push('\n');
+    }
+    t
+}
+
 /// Checks (or, with STANDOFF_UPDATE_RESULTS=1, rewrites) the block between the markers
 /// `<!-- measured:KEY -->` and `<!-- /measured:KEY -->` of docs/results.md.
 fn check_block(doc: &mut String, key: &str, body: &str) -> Result<(), String> {
@@ -244,6 +284,27 @@ fn check_block(doc: &mut String, key: &str, body: &str) -> Result<(), String> {
     ))
 }
 
+/// Issue 9: tlvfg-plus is never worse than T+LVFG on `standoff_rms_m`, in every
+/// `plus-*` scenario.
+#[test]
+fn plus_is_never_worse_than_tlvfg() {
+    for file in scenarios("plus-") {
+        let v = run_json(&file);
+        let rms = |name: &str| {
+            uav_blocks(&v)
+                .into_iter()
+                .find(|b| b["name"].as_str() == Some(name))
+                .and_then(|b| metric(b, "standoff_rms_m"))
+                .unwrap_or_else(|| panic!("{file}: no standoff_rms_m for {name}"))
+        };
+        let (paper, plus) = (rms("tlvfg"), rms("plus"));
+        assert!(
+            plus <= paper,
+            "{file}: tlvfg-plus {plus} m > T+LVFG {paper} m"
+        );
+    }
+}
+
 #[test]
 fn results_md_holds_the_measured_numbers() {
     let path = repo().join("docs/results.md");
@@ -261,6 +322,9 @@ fn results_md_holds_the_measured_numbers() {
         errors.push(e);
     }
     if let Err(e) = check_block(&mut doc, "fig06-fig07", &fig06_07_table()) {
+        errors.push(e);
+    }
+    if let Err(e) = check_block(&mut doc, "plus", &plus_table()) {
         errors.push(e);
     }
     if std::env::var_os("STANDOFF_UPDATE_RESULTS").is_some() {

@@ -18,7 +18,7 @@
 //! | [`TPlusLvfg`] | TVFG outside the circle, LVFG inside and on it | section 2.3 |
 //! | [`TangentAim`] | paper tangent aim, or the sample-aware chord-midpoint aim | Prop. 3(i) |
 //! | [`GuidanceLaw`], [`GuidanceMode`] | the common trait: `field`, `command`, `radius_m`; the mode each command reports | |
-//! | [`TlvfgPlus`] ([`plus`]) | `tlvfg-plus`, not in the paper: speed schedule, orbit feasibility and radius adaptation, curvature feed-forward, station keeping, minimum drift | eq. P1-P13 |
+//! | [`TlvfgPlus`] ([`plus`]) | `tlvfg-plus`, not in the paper: speed schedule, orbit feasibility, turn-limited orbit or radius adaptation, curvature feed-forward, station keeping, minimum drift | eq. P1-P14 |
 //! | [`wind::solve_heading`], [`wind::follow_course`], [`wind::relative_velocity`] | wind triangle in the target-relative frame, best effort when infeasible | eq. 9-10 |
 //! | [`asb_bound_tlvfg`], [`asb_lvfg`] | average steady-state bias in closed form | Prop. 3(i), (ii) |
 //! | [`orbit_feasible`], [`min_orbit_radius_m`] | can the turn limit hold the orbit at all? | eq. 2 |
@@ -87,7 +87,7 @@ pub use field::lvfg::Lvfg;
 pub use field::tplus::TPlusLvfg;
 pub use field::tvfg::{TangentAim, Tvfg};
 pub use field::{GuidanceCommand, GuidanceInput, GuidanceLaw, GuidanceMode, OrbitDirection};
-pub use plus::TlvfgPlus;
+pub use plus::{InfeasibleOrbit, TlvfgPlus};
 pub use prop3::{asb_bound_tlvfg, asb_lvfg, min_orbit_radius_m, orbit_feasible};
 pub use uav::{UavLimits, UavState};
 

@@ -90,7 +90,7 @@ fn num(out: &mut String, v: f64) {
 /// predictor also `uav{i}_est_x_m, uav{i}_est_y_m, uav{i}_est_spread_m, uav{i}_dest_x_m,
 /// uav{i}_dest_y_m, uav{i}_searching` (the destination fields are empty before the first
 /// plan); with obstacles also `uav{i}_avoiding`; when a UAV flies `tlvfg-plus` also
-/// `uav{i}_mode` (`nominal`, `radius-adapted`, `station-keeping`, `minimum-drift`). Numbers have 6 decimals, flags are
+/// `uav{i}_mode` (`nominal`, `radius-adapted`, `turn-limited`, `station-keeping`, `minimum-drift`). Numbers have 6 decimals, flags are
 /// `0`/`1`, line ends are `\n`. Deterministic: the same result gives the same bytes.
 pub fn trajectory_csv(result: &RunResult) -> String {
     let n_uavs = result.trajectory.first().map_or(0, |s| s.uavs.len());

@@ -80,6 +80,14 @@ pub enum GuidanceMode {
         /// Radius actually flown (m).
         radius_m: f64,
     },
+    /// The requested circle needs more heading rate than the UAV has, but the drift is
+    /// below `v_min`: flying the requested circle at the minimum airspeed anyway (the
+    /// default of [`crate::TlvfgPlus`]), the turn limit widening its downwind side.
+    /// `min_circle_radius_m` is the smallest circle that could be flown exactly (P9).
+    TurnLimited {
+        /// Radius of the smallest circle that could be flown exactly (m).
+        min_circle_radius_m: f64,
+    },
     /// No orbit of the requested radius can be flown and the drift is within the
     /// airspeed band: holding station upwind of the target on the standoff circle,
     /// airspeed matched to the drift.
@@ -90,12 +98,13 @@ pub enum GuidanceMode {
 }
 
 impl GuidanceMode {
-    /// Short key for outputs: `nominal`, `radius-adapted`, `station-keeping`,
-    /// `minimum-drift`.
+    /// Short key for outputs: `nominal`, `radius-adapted`, `turn-limited`,
+    /// `station-keeping`, `minimum-drift`.
     pub fn key(&self) -> &'static str {
         match self {
             Self::Nominal => "nominal",
             Self::RadiusAdapted { .. } => "radius-adapted",
+            Self::TurnLimited { .. } => "turn-limited",
             Self::StationKeeping => "station-keeping",
             Self::MinimumDrift => "minimum-drift",
         }

@@ -83,9 +83,24 @@
 //! The chord leads the tangent at `p_k` by the half turn angle `asin(L / 2 rho)`:
 //! that is the feed-forward of the orbit's curvature over one step.
 //!
+//! **(P14) Turn-limited orbit** (the default for an infeasible circle below `v_min`,
+//! [`InfeasibleOrbit::TurnLimited`]): instead of the (P8) circle, fly the *requested*
+//! circle with the chord-midpoint T+LVFG (P13) at the constant airspeed `v_min`. Where the
+//! circle needs more heading rate than the UAV has (the downwind side, P6) the sampled
+//! heading step saturates and the path widens outward; TVFG then brings it back. The
+//! closed loop settles into a non-circular pattern that every sample can fly (the UAV
+//! only ever turns within its limit) and that stays much closer to `R` than the (P9)
+//! circle: `v_min` makes the downwind heading rate `(v_min + D)^2 / (R v_min)` the
+//! smallest a constant airspeed can (P6), and the slow upwind side, where the UAV spends
+//! most of its time, lies on the circle. For issue 9's 5 m/s target (R = 30 m) the RMS
+//! about 30 m is 5.3 m (4.46 m/s drift: 3.9 m) against 13.6 m (10.6 m) on the (P9) circle,
+//! with the target always in view. The pattern is not designed but emerges from the
+//! loop, so no bound on its excursion is claimed beyond what the tests measure.
+//!
 //! # Modes
 //! Each command reports its [`GuidanceMode`]: `Nominal` (requested orbit),
-//! `RadiusAdapted { radius_m }` (P8: smallest feasible orbit), `StationKeeping` (P10),
+//! `TurnLimited { min_circle_radius_m }` (P14, default) or `RadiusAdapted { radius_m }`
+//! (P8: smallest feasible circle) for an infeasible circle below `v_min`, `StationKeeping` (P10),
 //! `MinimumDrift` (P11). The mode is chosen from the drift and the limits each sample
 //! ([`TlvfgPlus::plan`]; the position only breaks near-ties below `v_min`, as
 //! hysteresis). Within a mode the command is continuous in the state; where the mode
@@ -145,6 +160,21 @@ pub use report::ModeTally;
 pub struct TlvfgPlus {
     radius_m: f64,
     direction: OrbitDirection,
+    infeasible: InfeasibleOrbit,
+}
+
+/// What [`TlvfgPlus`] flies when the requested circle needs more heading rate than the
+/// UAV has while the drift is below `v_min` (eq. P8-P9, P14).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum InfeasibleOrbit {
+    /// (P14) The requested circle at the minimum airspeed, with the turn limit widening
+    /// its downwind side ([`GuidanceMode::TurnLimited`]): not a circle, but much closer
+    /// to the requested range (fig13, 5 m/s target: RMS 5.3 m about 30 m against 13.6 m).
+    #[default]
+    TurnLimited,
+    /// (P8) The smallest circle that can be flown exactly
+    /// ([`GuidanceMode::RadiusAdapted`]): constant range, but that much farther out.
+    AdaptRadius,
 }
 
 impl TlvfgPlus {
@@ -154,7 +184,18 @@ impl TlvfgPlus {
         Self {
             radius_m: if radius_m > 0.0 { radius_m } else { 0.0 },
             direction,
+            infeasible: InfeasibleOrbit::default(),
         }
+    }
+
+    /// The same law with another choice for an infeasible circle ([`InfeasibleOrbit`]).
+    pub fn with_infeasible_orbit(self, infeasible: InfeasibleOrbit) -> Self {
+        Self { infeasible, ..self }
+    }
+
+    /// What the law flies when the requested circle is infeasible.
+    pub fn infeasible_orbit(&self) -> InfeasibleOrbit {
+        self.infeasible
     }
 
     /// Orbit direction.
@@ -167,7 +208,9 @@ impl TlvfgPlus {
     /// and the adapted orbit's excess radius are within a factor 1.25 of each other, the
     /// law keeps to the pattern the UAV is nearer (range nearer the adapted radius: orbit;
     /// nearer the standoff radius: hold), so a drift that wanders about the boundary (a
-    /// noisy target) does not flip the mode every sample.
+    /// noisy target) does not flip the mode every sample. (With the default
+    /// [`InfeasibleOrbit::TurnLimited`] both patterns lie near the standoff radius, so
+    /// close calls mostly keep station.)
     pub fn plan(&self, input: &GuidanceInput) -> OrbitPlan {
         let plan = plan_orbit(
             self.radius_m,
@@ -207,34 +250,55 @@ impl TlvfgPlus {
     }
 
     /// Orbit (requested or adapted radius): T+LVFG with the chord-midpoint aim (P13) at
-    /// the airspeed of the schedule (P7) for the current course; far from the circle
-    /// (more than one radius outside it) the speed ramps up to `v_max` for the approach.
+    /// the airspeed of the schedule (P7) for the current course.
     fn orbit_command(&self, input: &GuidanceInput, plan: &OrbitPlan) -> GuidanceCommand {
-        let r_fly = plan.radius_m;
-        let law = TPlusLvfg::new(r_fly, self.direction).with_aim(TangentAim::ChordMidpoint);
+        let law = TPlusLvfg::new(plan.radius_m, self.direction).with_aim(TangentAim::ChordMidpoint);
         let d = input.wind_vel - input.target_vel;
         let d = if d.is_finite() { d } else { DVec2::ZERO };
         let (lo, hi) = orbit::speed_band(&input.limits);
         let course = law.field(input.rel_pos);
         let v_orbit = (plan.rel_speed_m_s * course - d).length().clamp(lo, hi);
-        let outside = input.rel_pos.length() - r_fly;
-        let ramp = if r_fly > 0.0 {
-            ((outside - r_fly) / r_fly).clamp(0.0, 1.0)
-        } else {
-            0.0
+        fly_circle(input, &law, v_orbit, plan.mode)
+    }
+
+    /// (P14) Turn-limited orbit: the requested circle, chord-midpoint aim, at `v_min`.
+    fn turn_limited_command(&self, input: &GuidanceInput, plan: &OrbitPlan) -> GuidanceCommand {
+        let law = TPlusLvfg::new(self.radius_m, self.direction).with_aim(TangentAim::ChordMidpoint);
+        let (lo, _) = orbit::speed_band(&input.limits);
+        let mode = GuidanceMode::TurnLimited {
+            min_circle_radius_m: plan.min_radius_m,
         };
-        let speed = v_orbit + ramp * (hi - v_orbit);
-        let scheduled = GuidanceInput {
-            uav: UavState {
-                speed_m_s: speed,
-                ..input.uav
-            },
-            ..*input
-        };
-        GuidanceCommand {
-            mode: plan.mode,
-            ..law.command(&scheduled)
-        }
+        fly_circle(input, &law, lo, mode)
+    }
+}
+
+/// `law`'s command at airspeed `v_orbit` near its circle; far from it (more than one
+/// radius outside) the speed ramps up to `v_max` for the approach. Reports `mode`.
+fn fly_circle(
+    input: &GuidanceInput,
+    law: &TPlusLvfg,
+    v_orbit: f64,
+    mode: GuidanceMode,
+) -> GuidanceCommand {
+    let r_fly = law.radius_m();
+    let (_, hi) = orbit::speed_band(&input.limits);
+    let outside = input.rel_pos.length() - r_fly;
+    let ramp = if r_fly > 0.0 {
+        ((outside - r_fly) / r_fly).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let speed = v_orbit + ramp * (hi - v_orbit);
+    let scheduled = GuidanceInput {
+        uav: UavState {
+            speed_m_s: speed,
+            ..input.uav
+        },
+        ..*input
+    };
+    GuidanceCommand {
+        mode,
+        ..law.command(&scheduled)
     }
 }
 
@@ -252,9 +316,16 @@ impl GuidanceLaw for TlvfgPlus {
     fn command(&self, input: &GuidanceInput) -> GuidanceCommand {
         let plan = self.plan(input);
         match plan.mode {
+            GuidanceMode::RadiusAdapted { .. }
+                if self.infeasible == InfeasibleOrbit::TurnLimited =>
+            {
+                self.turn_limited_command(input, &plan)
+            }
             GuidanceMode::Nominal | GuidanceMode::RadiusAdapted { .. } => {
                 self.orbit_command(input, &plan)
             }
+            // `plan_orbit` never returns it; flown like its source, the adapted plan.
+            GuidanceMode::TurnLimited { .. } => self.turn_limited_command(input, &plan),
             GuidanceMode::StationKeeping => station_keeping(input, self.radius_m),
             GuidanceMode::MinimumDrift => minimum_drift(input),
         }
@@ -314,6 +385,11 @@ mod tests {
         assert_eq!(mode(DVec2::ZERO, DVec2::ZERO), GuidanceMode::Nominal);
         assert!(matches!(
             mode(DVec2::new(5.0, 0.0), DVec2::ZERO),
+            GuidanceMode::TurnLimited { min_circle_radius_m } if min_circle_radius_m > 40.0
+        ));
+        let adapting = law.with_infeasible_orbit(InfeasibleOrbit::AdaptRadius);
+        assert!(matches!(
+            adapting.command(&input(p, DVec2::new(5.0, 0.0), DVec2::ZERO)).mode,
             GuidanceMode::RadiusAdapted { radius_m } if radius_m > 40.0
         ));
         assert_eq!(
@@ -341,6 +417,7 @@ mod tests {
             .expect("boundary in 5-9 m/s");
         let tv = DVec2::new(speed, 0.0);
         let plan0 = plan_orbit(30.0, OrbitDirection::Ccw, -tv, &limits);
+        let law = law.with_infeasible_orbit(InfeasibleOrbit::AdaptRadius);
         let on_station = law.command(&input(DVec2::new(30.5, 0.0), tv, DVec2::ZERO));
         let on_orbit = law.command(&input(DVec2::new(plan0.min_radius_m, 0.0), tv, DVec2::ZERO));
         assert_eq!(on_station.mode, GuidanceMode::StationKeeping);

@@ -3,7 +3,8 @@
 
 use crate::GuidanceMode;
 
-/// Per-mode sample counts of one UAV's run, with the largest adapted radius seen.
+/// Per-mode sample counts of one UAV's run, with the largest adapted (or smallest exactly
+/// flyable) radius seen.
 ///
 /// ```
 /// use standoff_guidance::GuidanceMode;
@@ -21,12 +22,17 @@ pub struct ModeTally {
     pub nominal: u64,
     /// Samples in [`GuidanceMode::RadiusAdapted`].
     pub radius_adapted: u64,
+    /// Samples in [`GuidanceMode::TurnLimited`].
+    pub turn_limited: u64,
     /// Samples in [`GuidanceMode::StationKeeping`].
     pub station_keeping: u64,
     /// Samples in [`GuidanceMode::MinimumDrift`].
     pub minimum_drift: u64,
     /// Largest adapted radius seen (m); 0 if none.
     pub max_adapted_radius_m: f64,
+    /// Largest smallest-exactly-flyable circle radius seen in turn-limited samples (m);
+    /// 0 if none.
+    pub max_min_circle_radius_m: f64,
 }
 
 impl ModeTally {
@@ -40,6 +46,15 @@ impl ModeTally {
                     self.max_adapted_radius_m = self.max_adapted_radius_m.max(radius_m);
                 }
             }
+            GuidanceMode::TurnLimited {
+                min_circle_radius_m,
+            } => {
+                self.turn_limited += 1;
+                if min_circle_radius_m.is_finite() {
+                    self.max_min_circle_radius_m =
+                        self.max_min_circle_radius_m.max(min_circle_radius_m);
+                }
+            }
             GuidanceMode::StationKeeping => self.station_keeping += 1,
             GuidanceMode::MinimumDrift => self.minimum_drift += 1,
         }
@@ -47,7 +62,11 @@ impl ModeTally {
 
     /// Samples recorded.
     pub fn total(&self) -> u64 {
-        self.nominal + self.radius_adapted + self.station_keeping + self.minimum_drift
+        self.nominal
+            + self.radius_adapted
+            + self.turn_limited
+            + self.station_keeping
+            + self.minimum_drift
     }
 
     /// One sentence for a summary's warnings, naming UAV `name` and the requested radius:
@@ -65,6 +84,13 @@ impl ModeTally {
                 "flew the smallest feasible orbit, radius up to {:.2} m ({:.0}% of samples)",
                 self.max_adapted_radius_m,
                 pct(self.radius_adapted)
+            ));
+        }
+        if self.turn_limited > 0 {
+            did.push(format!(
+                "flew it at the minimum airspeed with the turn limit widening its downwind side (the smallest circle flyable exactly: {:.2} m) ({:.0}% of samples)",
+                self.max_min_circle_radius_m,
+                pct(self.turn_limited)
             ));
         }
         if self.station_keeping > 0 {
@@ -98,11 +124,15 @@ mod tests {
         }
         t.record(GuidanceMode::MinimumDrift);
         t.record(GuidanceMode::RadiusAdapted { radius_m: f64::NAN });
-        assert_eq!(t.total(), 5);
+        t.record(GuidanceMode::TurnLimited {
+            min_circle_radius_m: 39.95,
+        });
+        assert_eq!(t.total(), 6);
         let s = t.sentence("plus", 30.0).unwrap();
         assert!(s.starts_with("plus: the 30 m orbit was infeasible"), "{s}");
-        assert!(s.contains("42.97 m (80% of samples)"), "{s}");
-        assert!(s.contains("minimum rate (20% of samples)"), "{s}");
+        assert!(s.contains("42.97 m (67% of samples)"), "{s}");
+        assert!(s.contains("exactly: 39.95 m) (17% of samples)"), "{s}");
+        assert!(s.contains("minimum rate (17% of samples)"), "{s}");
         let mut nominal = ModeTally::default();
         nominal.record(GuidanceMode::Nominal);
         assert_eq!(nominal.sentence("x", 30.0), None);

@@ -5,8 +5,8 @@ use approx::assert_abs_diff_eq;
 use glam::DVec2;
 use standoff_guidance::plus::forward_orbit_radius_bound_m;
 use standoff_guidance::{
-    GuidanceInput, GuidanceLaw, GuidanceMode, OrbitDirection, TPlusLvfg, TlvfgPlus, UavLimits,
-    UavState, asb_bound_tlvfg,
+    GuidanceInput, GuidanceLaw, GuidanceMode, InfeasibleOrbit, OrbitDirection, TPlusLvfg,
+    TlvfgPlus, UavLimits, UavState, asb_bound_tlvfg,
 };
 
 /// Issue 9's UAV: 10-20 m/s, 30 deg/s.
@@ -145,36 +145,54 @@ fn slow_target_in_wind_is_orbited_nominally_and_closer_than_tlvfg() {
 }
 
 /// Issue 9's fig13 rows (target 5 m/s, wind 0 and 2 m/s, R = 30 m, FOV 50 m): by (P9) no
-/// forward orbit below about 40-43 m exists with a 10 m/s minimum airspeed and 30 deg/s,
-/// so the Done-when's `standoff_rms_m <= 3` about 30 m cannot be met by any law. What is
-/// asserted: the law reports the adaptation with the (P9) radius, holds that orbit
-/// tightly, and keeps the target in view from the moment it reaches it.
+/// circle below about 40-43 m can be flown with a 10 m/s minimum airspeed and 30 deg/s.
+/// The default (P14) flies the 30 m circle turn-limited: asserted are the target in view
+/// from the first sample within 2 m of 30 m on, an RMS about 30 m far below both the
+/// (P9) circle's and T+LVFG's (measured 5.3 / 3.9 m; the Done-when's 3 m is not reached),
+/// and the mode report. With [`InfeasibleOrbit::AdaptRadius`] the law flies the (P9)
+/// circle tightly instead.
 #[test]
-fn fig13_moving_target_flies_the_smallest_feasible_orbit_in_view() {
+fn fig13_moving_target_turn_limited_in_view_and_adapted_circle_on_request() {
     for w in [DVec2::ZERO, wind(2.0, -45.0)] {
         let drift = (w - fig13_target()).length();
         let bound = forward_orbit_radius_bound_m(drift, &band_limits());
         assert!(bound > 33.0, "30 m (+- 3) would be flyable: bound {bound}");
+        let fly_law = |law: &dyn GuidanceLaw| {
+            fly(law, band_limits(), fig13_start(), fig13_target(), w, 300.0)
+        };
         let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
-        let run = fly(
-            &plus,
-            band_limits(),
-            fig13_start(),
-            fig13_target(),
-            w,
-            300.0,
-        );
-        let GuidanceMode::RadiusAdapted { radius_m } = *run.modes.last().unwrap() else {
+        let run = fly_law(&plus);
+        let GuidanceMode::TurnLimited {
+            min_circle_radius_m,
+        } = *run.modes.last().unwrap()
+        else {
             panic!("mode {:?}", run.modes.last())
         };
+        assert_abs_diff_eq!(min_circle_radius_m, bound, epsilon = 0.01 * bound);
+        let i = run.orbit_index(30.0, 2.0).expect("30 m reached");
+        assert_eq!(run.fov_fraction_from(i, 50.0), 1.0);
+        let rms = run.rms_second_half(30.0);
+
+        let adapting = plus.with_infeasible_orbit(InfeasibleOrbit::AdaptRadius);
+        let circle = fly_law(&adapting);
+        let GuidanceMode::RadiusAdapted { radius_m } = *circle.modes.last().unwrap() else {
+            panic!("mode {:?}", circle.modes.last())
+        };
         assert_abs_diff_eq!(radius_m, bound, epsilon = 0.01 * bound);
-        let i = run
+        let j = circle
             .orbit_index(radius_m, 2.0)
             .expect("adapted orbit reached");
-        assert_eq!(run.fov_fraction_from(i, 50.0), 1.0);
+        assert_eq!(circle.fov_fraction_from(j, 50.0), 1.0);
         // Held within the sampled bias of the adapted circle.
-        let about_adapted = run.rms_second_half(radius_m);
+        let about_adapted = circle.rms_second_half(radius_m);
         assert!(about_adapted < 1.5, "rms about {radius_m}: {about_adapted}");
+
+        let paper = fly_law(&TPlusLvfg::new(30.0, OrbitDirection::Ccw));
+        let (circle_rms, paper_rms) = (circle.rms_second_half(30.0), paper.rms_second_half(30.0));
+        assert!(
+            rms < 6.0 && rms < 0.5 * circle_rms && rms < 0.5 * paper_rms,
+            "turn-limited {rms}, adapted circle {circle_rms}, T+LVFG {paper_rms}"
+        );
     }
 }
 
