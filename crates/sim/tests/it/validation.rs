@@ -333,7 +333,7 @@ fn doubtful_input_warns_and_flags() {
         )
     );
     assert!(s.warnings[1].starts_with(
-        "wind.speed_m_s: 14 m/s is at or above the maximum airspeed 14 m/s of uavs[0]"
+        "wind.speed_m_s: 14 m/s is at or above the airspeed 14 m/s of uavs[0] (its law never changes speed)"
     ));
     let names: Vec<&str> = s.flags().iter().map(|f| f.name()).collect();
     assert_eq!(
@@ -343,6 +343,30 @@ fn doubtful_input_warns_and_flags() {
             "wind_at_or_above_airspeed"
         ]
     );
+}
+
+/// The wind flag compares with the speed the law can fly: the start speed for the
+/// paper's constant-speed laws, the top of the band for tlvfg-plus.
+#[test]
+fn wind_flag_uses_the_speed_the_law_can_fly() {
+    let banded = |law: &str| {
+        BASE.replace("law = \"tlvfg\"", &format!("law = \"{law}\""))
+            .replace(
+                "speed_m_s = 14.0",
+                "speed_m_s = 14.0\nspeed_min_m_s = 10.0\nspeed_max_m_s = 20.0",
+            )
+            .replace(
+                "[target]",
+                "[wind]\nspeed_m_s = 15.0\ntoward_deg = 0.0\n\n[target]",
+            )
+    };
+    let flags = |text: String| {
+        let s = standoff_sim::parse_scenario(&text, Path::new("w.toml")).unwrap();
+        s.flags().iter().map(|f| f.name()).collect::<Vec<_>>()
+    };
+    assert_eq!(flags(banded("tlvfg")), ["wind_at_or_above_airspeed"]);
+    assert_eq!(flags(banded("lvfg")), ["wind_at_or_above_airspeed"]);
+    assert!(flags(banded("tlvfg-plus")).is_empty());
 }
 
 #[test]
