@@ -1,5 +1,6 @@
 //! `tlvfg-plus` (issue 9, not in the paper): T+LVFG with bearing feasibility in the
-//! target frame, speed control, curvature feed-forward, radius adaptation and fallbacks.
+//! target frame, speed control, curvature feed-forward, a turn-limited orbit or radius
+//! adaptation, and fallbacks.
 //!
 //! [`TlvfgPlus`] keeps the paper's T+LVFG geometry (tangent approach, LVFG inside) and
 //! adds what the paper's constant-speed law lacks once the target moves fast or the wind
@@ -95,7 +96,10 @@
 //! most of its time, lies on the circle. For issue 9's 5 m/s target (R = 30 m) the RMS
 //! about 30 m is 5.3 m (4.46 m/s drift: 3.9 m) against 13.6 m (10.6 m) on the (P9) circle,
 //! with the target always in view. The pattern is not designed but emerges from the
-//! loop, so no bound on its excursion is claimed beyond what the tests measure.
+//! loop, so no bound on its excursion is claimed beyond what the tests measure: over
+//! targets at 2-6 m/s it peaks less than 5 m beyond the (P9) circle (at 6 m/s about 52 m
+//! against 48.9 m, so a 50 m view can lose the target briefly there) and its RMS about
+//! `R` is always below the circle's.
 //!
 //! # Modes
 //! Each command reports its [`GuidanceMode`]: `Nominal` (requested orbit),
@@ -133,9 +137,10 @@ pub use fallback::{minimum_drift, station_keeping};
 pub use orbit::{OrbitPlan, forward_orbit_radius_bound_m, orbit_turn_ratio, plan_orbit};
 pub use report::ModeTally;
 
-/// `tlvfg-plus`: T+LVFG with speed schedule (P7), feasibility check and radius
-/// adaptation (P8), curvature feed-forward and lead (P13), station keeping (P10) and
-/// minimum drift (P11). See [`crate::plus`] for the equations.
+/// `tlvfg-plus`: T+LVFG with speed schedule (P7), feasibility check (P8), a turn-limited
+/// orbit (P14, default) or radius adaptation (P8) for an infeasible circle, curvature
+/// feed-forward and lead (P13), station keeping (P10) and minimum drift (P11). See
+/// [`crate::plus`] for the equations.
 ///
 /// ```
 /// use glam::DVec2;

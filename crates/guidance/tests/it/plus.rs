@@ -267,3 +267,59 @@ fn drift_just_below_min_speed_holds_station_within_the_excursion_estimate() {
         run.rms_second_half(30.0)
     );
 }
+
+/// (P14) over the drifts where it applies (below `v_min`, orbit preferred to the hold):
+/// targets at 2-6 m/s in four directions, both orbit senses. The turn-limited pattern
+/// stays within 5 m beyond the (P9) circle's radius and beats that circle on RMS about
+/// 30 m. (It does not always stay nearer than the circle: at 6 m/s its downwind bulge
+/// peaks at about 52 m against the 48.9 m circle.)
+#[test]
+fn turn_limited_orbit_is_bounded_and_closer_than_the_adapted_circle() {
+    let mut worst: f64 = 0.0;
+    for speed in [2.0, 3.0, 4.0, 5.0, 6.0] {
+        for heading_deg in [0.0, 90.0, 200.0, 300.0] {
+            for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
+                let target_vel = speed * DVec2::from_angle(f64::to_radians(heading_deg));
+                let plus = TlvfgPlus::new(30.0, dir);
+                let run = fly(
+                    &plus,
+                    band_limits(),
+                    fig13_start(),
+                    target_vel,
+                    DVec2::ZERO,
+                    400.0,
+                );
+                let limited = run
+                    .modes
+                    .iter()
+                    .filter(|m| matches!(m, GuidanceMode::TurnLimited { .. }))
+                    .count();
+                if limited == 0 {
+                    continue; // the circle is flyable (or the hold wins): not (P14)
+                }
+                let bound = forward_orbit_radius_bound_m(speed, &band_limits());
+                let second_half = &run.ranges[run.ranges.len() / 2..];
+                let max_range = second_half.iter().cloned().fold(0.0, f64::max);
+                assert!(
+                    max_range < bound + 5.0,
+                    "{speed} m/s toward {heading_deg} deg {dir:?}: range up to {max_range} (P9 {bound})"
+                );
+                let circle = fly(
+                    &plus.with_infeasible_orbit(InfeasibleOrbit::AdaptRadius),
+                    band_limits(),
+                    fig13_start(),
+                    target_vel,
+                    DVec2::ZERO,
+                    400.0,
+                );
+                let (a, b) = (run.rms_second_half(30.0), circle.rms_second_half(30.0));
+                assert!(
+                    a < b,
+                    "{speed} m/s {heading_deg} deg {dir:?}: {a} vs circle {b}"
+                );
+                worst = worst.max(a / b);
+            }
+        }
+    }
+    assert!(worst > 0.0, "no case flew the turn-limited orbit");
+}
