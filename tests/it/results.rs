@@ -135,52 +135,57 @@ fn table(prefix: &str) -> String {
     t
 }
 
-/// The measured table of fig14 (particle-filter tracking): estimation error and search time.
-fn fig14_table() -> String {
-    let mut t = String::from(
-        "| scenario | law | standoff_rms_m | asb_m | fov_fraction | estimation_rms_m | search_fraction |\n\
-         | --- | --- | ---: | ---: | ---: | ---: | ---: |\n",
+/// A measured table with one row per scenario file starting with `prefix` and UAV: the
+/// scenario name, the law and the metrics `keys` (3 decimals).
+fn metric_table(prefix: &str, keys: &[&str]) -> String {
+    let mut t = format!(
+        "| scenario | law | {} |\n| --- | --- |{}\n",
+        keys.join(" | "),
+        " ---: |".repeat(keys.len())
     );
-    for file in scenarios("fig14") {
+    for file in scenarios(prefix) {
         let v = run_json(&file);
         let name = v["name"].as_str().unwrap_or("?").to_owned();
         for block in uav_blocks(&v) {
             t.push_str(&format!(
-                "| {name} | {} | {} | {} | {} | {} | {} |\n",
-                block["law"].as_str().unwrap_or("?"),
-                fmt(metric(block, "standoff_rms_m")),
-                fmt(metric(block, "asb_m")),
-                fmt(metric(block, "fov_fraction")),
-                fmt(metric(block, "estimation_rms_m")),
-                fmt(metric(block, "search_fraction")),
+                "| {name} | {} |",
+                block["law"].as_str().unwrap_or("?")
             ));
+            for key in keys {
+                t.push_str(&format!(" {} |", fmt(metric(block, key))));
+            }
+            t.push('\n');
         }
     }
     t
 }
 
+/// The measured table of fig14 (particle-filter tracking): estimation error and search time.
+fn fig14_table() -> String {
+    metric_table(
+        "fig14",
+        &[
+            "standoff_rms_m",
+            "asb_m",
+            "fov_fraction",
+            "estimation_rms_m",
+            "search_fraction",
+        ],
+    )
+}
+
 /// The measured table of fig15 (obstacle avoidance): clearance of the flown path.
 fn fig15_table() -> String {
-    let mut t = String::from(
-        "| scenario | law | min_obstacle_clearance_m | standoff_rms_m | asb_m | fov_fraction | time_to_orbit_s |\n\
-         | --- | --- | ---: | ---: | ---: | ---: | ---: |\n",
-    );
-    for file in scenarios("fig15") {
-        let v = run_json(&file);
-        let name = v["name"].as_str().unwrap_or("?").to_owned();
-        for block in uav_blocks(&v) {
-            t.push_str(&format!(
-                "| {name} | {} | {} | {} | {} | {} | {} |\n",
-                block["law"].as_str().unwrap_or("?"),
-                fmt(metric(block, "min_obstacle_clearance_m")),
-                fmt(metric(block, "standoff_rms_m")),
-                fmt(metric(block, "asb_m")),
-                fmt(metric(block, "fov_fraction")),
-                fmt(metric(block, "time_to_orbit_s")),
-            ));
-        }
-    }
-    t
+    metric_table(
+        "fig15",
+        &[
+            "min_obstacle_clearance_m",
+            "standoff_rms_m",
+            "asb_m",
+            "fov_fraction",
+            "time_to_orbit_s",
+        ],
+    )
 }
 
 /// The fig06/fig07 numbers of the figures' CSVs, as written by `standoff figures`.

@@ -111,15 +111,10 @@ pub fn solve_heading(
     }
     // Work in units of the largest speed involved when squares could overflow or
     // underflow; ordinary speeds are used as they are (scale 1, no rounding).
-    let scale = if (MODERATE_MIN..=MODERATE_MAX).contains(&largest) {
-        1.0
+    let (scale, v, c) = if (MODERATE_MIN..=MODERATE_MAX).contains(&largest) {
+        (1.0, speed, drift)
     } else {
-        largest
-    };
-    let (v, c) = if scale == 1.0 {
-        (speed, drift)
-    } else {
-        (speed / scale, drift / scale)
+        (largest, speed / largest, drift / largest)
     };
     let c_par = c.dot(u);
     let c_perp = c.dot(u.perp());
@@ -173,7 +168,7 @@ const MODERATE_MAX: f64 = 1e140;
 /// directions are pre-scaled so that they normalise too. A direction that is already a
 /// unit vector to within `1e-14` in squared length (the laws' fields are) is returned
 /// as it is.
-fn unit_or_zero(dir: DVec2) -> DVec2 {
+pub(crate) fn unit_or_zero(dir: DVec2) -> DVec2 {
     if (dir.length_squared() - 1.0).abs() <= 1e-14 {
         return dir;
     }

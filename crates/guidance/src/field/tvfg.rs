@@ -5,7 +5,7 @@ use glam::DVec2;
 use standoff_geometry::{Circle, tangent_points, wrap_angle};
 
 use crate::uav::non_negative;
-use crate::wind::{follow_course, solve_heading};
+use crate::wind::{follow_course, solve_heading, unit_or_zero};
 use crate::{GuidanceCommand, GuidanceInput, GuidanceLaw, OrbitDirection};
 
 /// How a tangent law aims once the tangent point is less than one sample ahead.
@@ -115,14 +115,8 @@ impl Tvfg {
         let dist_sq = rel_pos.length_squared();
         let r_sq = self.radius_m * self.radius_m;
         if !(1e-280..=1e280).contains(&dist_sq) || r_sq > 1e280 {
-            // Scaled by the largest component so that squares neither overflow nor vanish.
             let to_t = self.tangent_point(rel_pos)? - rel_pos;
-            let m = to_t.x.abs().max(to_t.y.abs());
-            if !(m > 0.0 && m.is_finite()) {
-                return Some((DVec2::ZERO, m));
-            }
-            let unit_ish = to_t / m;
-            return Some((unit_ish.normalize(), m * unit_ish.length()));
+            return Some((unit_or_zero(to_t), to_t.x.hypot(to_t.y)));
         }
         if dist_sq <= r_sq {
             return None;

@@ -220,28 +220,19 @@ impl Checker<'_> {
             flags.push(Flag::StandoffRadiusBelowTurnRadius);
         }
         // The paper's laws never change speed: their UAV only ever flies its start speed.
-        let (top_speed, keeps_speed) = match law {
-            Some(LawKind::TLvfgPlus) | None => (limits.speed_max_m_s, false),
-            Some(_) => (speed, true),
+        let (top_speed, what, why) = match law {
+            Some(LawKind::TLvfgPlus) | None => (limits.speed_max_m_s, "the maximum airspeed", ""),
+            Some(_) => (speed, "the airspeed", " (its law never changes speed)"),
         };
         if let Some(w) = wind_speed_m_s {
             if w >= top_speed {
-                let what = if keeps_speed {
-                    format!("the airspeed {} m/s", show(top_speed))
-                } else {
-                    format!("the maximum airspeed {} m/s", show(top_speed))
-                };
-                let why = if keeps_speed {
-                    " (its law never changes speed)"
-                } else {
-                    ""
-                };
                 self.warn(
                     &KeyPath::root().key("wind").key("speed_m_s"),
                     format!(
-                        "{} m/s is at or above {what} of {p}{why}: \
+                        "{} m/s is at or above {what} {} m/s of {p}{why}: \
                          it cannot hold its position against the wind",
                         show(w),
+                        show(top_speed),
                     ),
                 );
                 flags.push(Flag::WindAtOrAboveAirspeed);
