@@ -3,6 +3,9 @@
 //! `command/<law>` is one full [`GuidanceLaw::command`] (field, wind triangle, speed) on a
 //! fixed input outside the circle; `command_spread/<law>` averages it over 1024 inputs
 //! spread around the target (every branch); `field/<law>` is the vector field alone.
+//! `plus/<case>` is one `tlvfg-plus` command averaged over the 150 states of its steady
+//! pattern ([`plus_inputs`]): the fig13 5 m/s target with the receding-horizon plan (P15)
+//! and with the (P14) start alone, and a hold in 13 m/s wind.
 
 // criterion_group!/criterion_main! generate undocumented items.
 #![allow(missing_docs)]
@@ -11,8 +14,8 @@ use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec2;
-use standoff_benches::{LAWS, fixed_guidance_input, guidance_inputs, law};
-use standoff_guidance::GuidanceLaw;
+use standoff_benches::{LAWS, fixed_guidance_input, guidance_inputs, law, plus_inputs};
+use standoff_guidance::{GuidanceLaw, InfeasibleOrbit, OrbitDirection, TlvfgPlus};
 
 fn bench_guidance(c: &mut Criterion) {
     let inputs = guidance_inputs(1024);
@@ -45,6 +48,31 @@ fn bench_guidance(c: &mut Criterion) {
         let l = law(key);
         let p = DVec2::new(250.0, -120.0);
         group.bench_function(key, |b| b.iter(|| l.field(black_box(p))));
+    }
+    group.finish();
+
+    let target = 5.0 * DVec2::from_angle(18f64.to_radians());
+    let orbit = plus_inputs(target, DVec2::ZERO);
+    let hold = plus_inputs(DVec2::ZERO, DVec2::new(13.0, 0.0));
+    let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    let p14 = plus.with_infeasible_orbit(InfeasibleOrbit::TurnLimited);
+    let mut group = c.benchmark_group("plus");
+    for (name, law, inputs) in [
+        ("receding_orbit", plus, &orbit),
+        ("turn_limited_orbit", p14, &orbit),
+        ("receding_hold", plus, &hold),
+        ("plain_hold", p14, &hold),
+    ] {
+        group.throughput(Throughput::Elements(inputs.len() as u64));
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                let mut sum = 0.0;
+                for (input, _) in black_box(inputs) {
+                    sum += law.command(input).heading_rad;
+                }
+                sum
+            })
+        });
     }
     group.finish();
 }

@@ -5,7 +5,7 @@
 //!
 //! | Bench | What it measures |
 //! | --- | --- |
-//! | `guidance` | one guidance-law evaluation ([`GuidanceLaw::command`] and [`GuidanceLaw::field`]) of LVFG, TVFG and T+LVFG |
+//! | `guidance` | one guidance-law evaluation ([`GuidanceLaw::command`] and [`GuidanceLaw::field`]) of LVFG, TVFG and T+LVFG; `tlvfg-plus` on the states of its own flights ([`plus_inputs`]) |
 //! | `simulator` | one simulator step, the guidance-only simulator ([`fly_guidance_only`]) and a whole 600-step scenario through [`standoff_sim::run`] |
 //! | `sweep` | a Monte Carlo sweep ([`standoff_sim::sweep`]) on 1 and 2 threads |
 //! | `examples/sweep_scaling.rs` | the same sweep on N threads, for CPU-time checks with `/usr/bin/time` |
@@ -27,7 +27,8 @@
 
 use glam::DVec2;
 use standoff_guidance::{
-    GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, Tvfg, UavLimits, UavState,
+    GuidanceInput, GuidanceLaw, GuidanceMode, Lvfg, OrbitDirection, TPlusLvfg, TlvfgPlus, Tvfg,
+    UavLimits, UavState,
 };
 
 /// Standoff radius of every bench (m), the paper's 40 m.
@@ -119,6 +120,40 @@ pub fn fixed_guidance_input() -> GuidanceInput {
         .unwrap_or(inputs[0])
 }
 
+/// The inputs `tlvfg-plus` (R = 30 m, counter-clockwise, 10-20 m/s, 30 deg/s, `dt = 1 s`)
+/// sees over the second half of a 300 s flight from (100, 100) m against a target at
+/// `target_vel` in `wind_vel`: the states of its steady pattern, for the `plus/*` benches.
+/// Each input is paired with the mode the law reported.
+pub fn plus_inputs(target_vel: DVec2, wind_vel: DVec2) -> Vec<(GuidanceInput, GuidanceMode)> {
+    let law = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    let limits = UavLimits {
+        speed_min_m_s: 10.0,
+        speed_max_m_s: 20.0,
+        turn_rate_max_rad_s: 30f64.to_radians(),
+        min_turn_radius_m: None,
+    };
+    let mut uav = UavState::new(DVec2::new(100.0, 100.0), 45f64.to_radians(), 14.0);
+    let mut target = DVec2::ZERO;
+    let mut out = Vec::new();
+    for k in 0..300 {
+        let input = GuidanceInput {
+            rel_pos: uav.pos - target,
+            target_vel,
+            wind_vel,
+            uav,
+            limits,
+            dt_s: DT_S,
+        };
+        let cmd = law.command(&input);
+        if k >= 150 {
+            out.push((input, cmd.mode));
+        }
+        uav.step(&cmd, &limits, wind_vel, DT_S);
+        target += DT_S * target_vel;
+    }
+    out
+}
+
 /// The whole-scenario bench: one UAV flying `law` for `steps` steps of 1 s against a
 /// target moving at 5 m/s, 2 m/s wind; `[sweep]` adds `seeds` seeds and, when
 /// `with_grid`, a grid over two laws and two speeds.
@@ -165,6 +200,19 @@ seeds = {seeds}
 mod tests {
     use super::*;
     use std::path::Path;
+
+    #[test]
+    fn plus_inputs_are_in_the_mode_they_bench() {
+        let orbit = plus_inputs(5.0 * DVec2::from_angle(0.314), DVec2::ZERO);
+        assert_eq!(orbit.len(), 150);
+        assert!(
+            orbit
+                .iter()
+                .all(|(_, m)| matches!(m, GuidanceMode::TurnLimited { .. }))
+        );
+        let hold = plus_inputs(DVec2::ZERO, DVec2::new(0.0, 13.0));
+        assert!(hold.iter().all(|(_, m)| *m == GuidanceMode::StationKeeping));
+    }
 
     #[test]
     fn guidance_only_loop_flies_the_simulator_trajectory() {

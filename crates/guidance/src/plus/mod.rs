@@ -122,6 +122,7 @@
 
 pub mod air;
 pub mod fallback;
+pub mod horizon;
 pub mod orbit;
 pub mod report;
 
@@ -172,10 +173,14 @@ pub struct TlvfgPlus {
 /// UAV has while the drift is below `v_min` (eq. P8-P9, P14).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum InfeasibleOrbit {
+    /// (P15) The (P14) pattern refined each sample by a receding-horizon plan of the next
+    /// [`horizon::full_turn_steps`] samples that keeps the sampled range nearest the
+    /// requested radius ([`GuidanceMode::TurnLimited`]).
+    #[default]
+    RecedingHorizon,
     /// (P14) The requested circle at the minimum airspeed, with the turn limit widening
     /// its downwind side ([`GuidanceMode::TurnLimited`]): not a circle, but much closer
     /// to the requested range (fig13, 5 m/s target: RMS 5.3 m about 30 m against 13.6 m).
-    #[default]
     TurnLimited,
     /// (P8) The smallest circle that can be flown exactly
     /// ([`GuidanceMode::RadiusAdapted`]): constant range, but that much farther out.
@@ -275,6 +280,65 @@ impl TlvfgPlus {
         };
         fly_circle(input, &law, lo, mode)
     }
+
+    /// (P15) Receding-horizon plan: within one radius outside the circle, each of the
+    /// `starts` (laws flown over the next [`horizon::full_turn_steps`] samples) is refined
+    /// by [`horizon::refine`], and the first move of the cheapest plan is flown, reported
+    /// in the first start's mode; farther out, and for a model it cannot plan for, the
+    /// first start's command.
+    fn receding_command(
+        &self,
+        input: &GuidanceInput,
+        starts: &[&dyn Fn(&GuidanceInput) -> GuidanceCommand],
+    ) -> GuidanceCommand {
+        let first = starts[0](input);
+        let model = horizon::HorizonModel {
+            rel_pos: input.rel_pos,
+            heading_rad: input.uav.heading_rad,
+            drift_vel: input.wind_vel - input.target_vel,
+            dt_s: input.dt_s,
+            radius_m: self.radius_m,
+            limits: input.limits,
+        };
+        let near = input.rel_pos.length() - self.radius_m <= self.radius_m;
+        if !(near && model.is_valid()) {
+            return first;
+        }
+        let h = horizon::full_turn_steps(&input.limits, input.dt_s);
+        let mut best: Option<(f64, horizon::Move)> = None;
+        for start in starts {
+            let mut moves = [horizon::Move::default(); horizon::MAX_HORIZON];
+            let moves = &mut moves[..h];
+            let mut sample = *input;
+            for m in moves.iter_mut() {
+                let cmd = start(&sample);
+                let before = sample.uav;
+                sample
+                    .uav
+                    .step(&cmd, &input.limits, input.wind_vel, input.dt_s);
+                *m = horizon::Move {
+                    turn_rad: standoff_geometry::wrap_angle(
+                        sample.uav.heading_rad - before.heading_rad,
+                    ),
+                    speed_m_s: sample.uav.speed_m_s,
+                };
+                sample.rel_pos += sample.uav.pos - before.pos - input.dt_s * input.target_vel;
+            }
+            let cost = horizon::refine(&model, moves);
+            if best.is_none_or(|(c, _)| cost < c) {
+                best = Some((cost, moves[0]));
+            }
+        }
+        match best {
+            Some((cost, m)) if cost.is_finite() => GuidanceCommand {
+                heading_rad: horizon::first_heading_rad(&model, &[m]),
+                speed_m_s: m.speed_m_s,
+                feasible: true,
+                mode: first.mode,
+            },
+            _ => first,
+        }
+    }
 }
 
 /// `law`'s command at airspeed `v_orbit` near its circle; far from it (more than one
@@ -320,7 +384,13 @@ impl GuidanceLaw for TlvfgPlus {
     /// Plans ([`TlvfgPlus::plan`]) and flies the mode chosen. Always finite.
     fn command(&self, input: &GuidanceInput) -> GuidanceCommand {
         let plan = self.plan(input);
+        let receding = self.infeasible == InfeasibleOrbit::RecedingHorizon;
+        let p14 = |i: &GuidanceInput| self.turn_limited_command(i, &plan);
+        let hold = |i: &GuidanceInput| station_keeping(i, self.radius_m);
         match plan.mode {
+            GuidanceMode::RadiusAdapted { .. } | GuidanceMode::TurnLimited { .. } if receding => {
+                self.receding_command(input, &[&p14])
+            }
             GuidanceMode::RadiusAdapted { .. }
                 if self.infeasible == InfeasibleOrbit::TurnLimited =>
             {
@@ -331,7 +401,11 @@ impl GuidanceLaw for TlvfgPlus {
             }
             // `plan_orbit` never returns it; flown like its source, the adapted plan.
             GuidanceMode::TurnLimited { .. } => self.turn_limited_command(input, &plan),
-            GuidanceMode::StationKeeping => station_keeping(input, self.radius_m),
+            // The inexact hold below `v_min` (P10): refined from the hold and from (P14).
+            GuidanceMode::StationKeeping if receding => {
+                self.receding_command(input, &[&hold, &p14])
+            }
+            GuidanceMode::StationKeeping => hold(input),
             GuidanceMode::MinimumDrift => minimum_drift(input),
         }
     }

@@ -88,7 +88,7 @@ impl ModeTally {
         }
         if self.turn_limited > 0 {
             did.push(format!(
-                "flew it at the minimum airspeed with the turn limit widening its downwind side (the smallest circle flyable exactly: {:.2} m) ({:.0}% of samples)",
+                "flew a turn-limited pattern about it, wider on the downwind side (the smallest circle flyable exactly: {:.2} m) ({:.0}% of samples)",
                 self.max_min_circle_radius_m,
                 pct(self.turn_limited)
             ));

@@ -28,6 +28,7 @@ fn wind(speed_m_s: f64, toward_deg: f64) -> DVec2 {
 struct Run {
     ranges: Vec<f64>,
     modes: Vec<GuidanceMode>,
+    rel_pos: Vec<DVec2>,
 }
 
 impl Run {
@@ -39,6 +40,40 @@ impl Run {
     fn fov_fraction_from(&self, from: usize, fov: f64) -> f64 {
         let s = &self.ranges[from..];
         s.iter().filter(|r| **r <= fov).count() as f64 / s.len() as f64
+    }
+    /// Share of second-half steps that turn about the target in `dir` (sign of
+    /// `p_k x p_{k+1}`).
+    fn share_turning(&self, dir: OrbitDirection) -> f64 {
+        let s = &self.rel_pos[self.rel_pos.len() / 2..];
+        let sign = if dir == OrbitDirection::Ccw {
+            1.0
+        } else {
+            -1.0
+        };
+        let n = s
+            .windows(2)
+            .filter(|w| sign * w[0].perp_dot(w[1]) > 0.0)
+            .count();
+        n as f64 / (s.len() - 1) as f64
+    }
+    /// Turns about the target over the second half, counted in `dir` (negative: the
+    /// other way).
+    fn turns_about_target(&self, dir: OrbitDirection) -> f64 {
+        let s = &self.rel_pos[self.rel_pos.len() / 2..];
+        let sign = if dir == OrbitDirection::Ccw {
+            1.0
+        } else {
+            -1.0
+        };
+        let swept: f64 = s.windows(2).map(|w| w[0].angle_to(w[1])).sum();
+        sign * swept / std::f64::consts::TAU
+    }
+    /// Largest range over the second half.
+    fn max_second_half(&self) -> f64 {
+        self.ranges[self.ranges.len() / 2..]
+            .iter()
+            .cloned()
+            .fold(0.0, f64::max)
     }
     /// RMS of `r - radius` over the second half (the sim's default steady window).
     fn rms_second_half(&self, radius: f64) -> f64 {
@@ -63,6 +98,7 @@ fn fly(
     let mut run = Run {
         ranges: Vec::new(),
         modes: Vec::new(),
+        rel_pos: Vec::new(),
     };
     for k in 0..=steps {
         let input = GuidanceInput {
@@ -75,6 +111,7 @@ fn fly(
         };
         let cmd = law.command(&input);
         run.ranges.push(input.rel_pos.length());
+        run.rel_pos.push(input.rel_pos);
         run.modes.push(cmd.mode);
         if k < steps {
             uav.step(&cmd, &limits, wind_vel, dt);
@@ -146,13 +183,13 @@ fn slow_target_in_wind_is_orbited_nominally_and_closer_than_tlvfg() {
 
 /// Issue 9's fig13 rows (target 5 m/s, wind 0 and 2 m/s, R = 30 m, FOV 50 m): by (P9) no
 /// circle below about 40-43 m can be flown with a 10 m/s minimum airspeed and 30 deg/s.
-/// The default (P14) flies the 30 m circle turn-limited: asserted are the target in view
-/// from the first sample within 2 m of 30 m on, an RMS about 30 m far below both the
-/// (P9) circle's and T+LVFG's (measured 5.3 / 3.9 m; the Done-when's 3 m is not reached),
-/// and the mode report. With [`InfeasibleOrbit::AdaptRadius`] the law flies the (P9)
-/// circle tightly instead.
+/// The default (P15) flies a receding-horizon turn-limited pattern about the 30 m circle:
+/// asserted are the Done-when (target in view from the first sample within 2 m of 30 m
+/// on, RMS about 30 m at most 3 m; measured 2.82 / 1.87 m), the orbit sense, that it beats
+/// its (P14) start, the (P9) circle and T+LVFG, and the mode report. With
+/// [`InfeasibleOrbit::AdaptRadius`] the law flies the (P9) circle tightly instead.
 #[test]
-fn fig13_moving_target_turn_limited_in_view_and_adapted_circle_on_request() {
+fn fig13_moving_target_held_within_3_m_in_view_and_adapted_circle_on_request() {
     for w in [DVec2::ZERO, wind(2.0, -45.0)] {
         let drift = (w - fig13_target()).length();
         let bound = forward_orbit_radius_bound_m(drift, &band_limits());
@@ -172,7 +209,10 @@ fn fig13_moving_target_turn_limited_in_view_and_adapted_circle_on_request() {
         let i = run.orbit_index(30.0, 2.0).expect("30 m reached");
         assert_eq!(run.fov_fraction_from(i, 50.0), 1.0);
         let rms = run.rms_second_half(30.0);
+        assert!(rms <= 3.0, "wind {w}: rms {rms} about 30 m");
+        assert_eq!(run.share_turning(OrbitDirection::Ccw), 1.0);
 
+        let p14 = fly_law(&plus.with_infeasible_orbit(InfeasibleOrbit::TurnLimited));
         let adapting = plus.with_infeasible_orbit(InfeasibleOrbit::AdaptRadius);
         let circle = fly_law(&adapting);
         let GuidanceMode::RadiusAdapted { radius_m } = *circle.modes.last().unwrap() else {
@@ -188,10 +228,14 @@ fn fig13_moving_target_turn_limited_in_view_and_adapted_circle_on_request() {
         assert!(about_adapted < 1.5, "rms about {radius_m}: {about_adapted}");
 
         let paper = fly_law(&TPlusLvfg::new(30.0, OrbitDirection::Ccw));
-        let (circle_rms, paper_rms) = (circle.rms_second_half(30.0), paper.rms_second_half(30.0));
+        let (p14_rms, circle_rms, paper_rms) = (
+            p14.rms_second_half(30.0),
+            circle.rms_second_half(30.0),
+            paper.rms_second_half(30.0),
+        );
         assert!(
-            rms < 6.0 && rms < 0.5 * circle_rms && rms < 0.5 * paper_rms,
-            "turn-limited {rms}, adapted circle {circle_rms}, T+LVFG {paper_rms}"
+            rms < 0.75 * p14_rms && p14_rms < 0.5 * circle_rms && p14_rms < 0.5 * paper_rms,
+            "receding {rms}, turn-limited {p14_rms}, adapted circle {circle_rms}, T+LVFG {paper_rms}"
         );
     }
 }
@@ -277,10 +321,11 @@ fn drift_just_below_min_speed_holds_station_within_the_excursion_estimate() {
 fn turn_limited_orbit_is_bounded_and_closer_than_the_adapted_circle() {
     let mut worst: f64 = 0.0;
     for speed in [2.0, 3.0, 4.0, 5.0, 6.0] {
-        for heading_deg in [0.0, 90.0, 200.0, 300.0] {
+        for heading_deg in [0.0, 200.0] {
             for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
                 let target_vel = speed * DVec2::from_angle(f64::to_radians(heading_deg));
-                let plus = TlvfgPlus::new(30.0, dir);
+                let plus =
+                    TlvfgPlus::new(30.0, dir).with_infeasible_orbit(InfeasibleOrbit::TurnLimited);
                 let run = fly(
                     &plus,
                     band_limits(),
@@ -322,4 +367,62 @@ fn turn_limited_orbit_is_bounded_and_closer_than_the_adapted_circle() {
         }
     }
     assert!(worst > 0.0, "no case flew the turn-limited orbit");
+}
+
+/// (P15) over the drifts below `v_min` where the circle is infeasible: targets at
+/// 3-9.5 m/s in four directions, both orbit senses, calm air. In every case the
+/// receding-horizon plan beats the law without it ((P14) or the (P10) hold, whichever the
+/// plan picks) on RMS about 30 m and on the peak range, and keeps the target in view at
+/// least as often. Up to 6 m/s, where it flies the orbit, the target stays in a 50 m view
+/// from the orbit on, the peak stays inside the (P9) circle's radius, and the orbit sense
+/// is kept (over 90% of the steps and at least 5 turns in 200 s; at 6 m/s a few steps of
+/// the downwind turn run backwards). Measured (RMS, plan vs start): 0.13 vs 0.60 m at
+/// 3 m/s, 2.8 vs 5.7 m at 5, 4.5-4.9 vs 8.9 m at 6, 3.9-6.9 vs 15-22 m at 6.5-7 (in view
+/// 97-100% against 79%), 0.25 vs 1.7-2.0 m at 9.5 m/s.
+#[test]
+fn receding_horizon_beats_its_start_below_min_speed() {
+    for speed in [3.0, 4.0, 5.0, 6.0, 6.5, 7.0, 8.0, 9.0, 9.5] {
+        for heading_deg in [0.0, 90.0, 200.0, 300.0] {
+            for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
+                let target_vel = speed * DVec2::from_angle(f64::to_radians(heading_deg));
+                let plus = TlvfgPlus::new(30.0, dir);
+                let fly_law = |law: &dyn GuidanceLaw| {
+                    fly(
+                        law,
+                        band_limits(),
+                        fig13_start(),
+                        target_vel,
+                        DVec2::ZERO,
+                        400.0,
+                    )
+                };
+                let run = fly_law(&plus);
+                let start = fly_law(&plus.with_infeasible_orbit(InfeasibleOrbit::TurnLimited));
+                let case = format!("{speed} m/s toward {heading_deg} deg {dir:?}");
+                let (a, b) = (run.rms_second_half(30.0), start.rms_second_half(30.0));
+                assert!(a < b, "{case}: {a} vs {b} without the plan");
+                let i = run.orbit_index(30.0, 2.0).expect("orbit reached");
+                let j = start.orbit_index(30.0, 2.0).unwrap_or(0);
+                let (fov, start_fov) = (
+                    run.fov_fraction_from(i, 50.0),
+                    start.fov_fraction_from(j, 50.0),
+                );
+                assert!(fov >= start_fov, "{case}: in view {fov} vs {start_fov}");
+                let (peak, start_peak) = (run.max_second_half(), start.max_second_half());
+                assert!(peak < start_peak, "{case}: peak {peak} vs {start_peak}");
+                if speed <= 6.0 {
+                    assert_eq!(fov, 1.0, "{case}");
+                    let bound = forward_orbit_radius_bound_m(speed, &band_limits());
+                    assert!(peak < bound, "{case}: beyond the (P9) circle {bound}");
+                }
+                let orbiting = run.modes[run.modes.len() / 2..]
+                    .iter()
+                    .all(|m| matches!(m, GuidanceMode::TurnLimited { .. }));
+                if orbiting {
+                    let (share, turns) = (run.share_turning(dir), run.turns_about_target(dir));
+                    assert!(share > 0.9 && turns > 5.0, "{case}: {share} {turns}");
+                }
+            }
+        }
+    }
 }

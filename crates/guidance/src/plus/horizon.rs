@@ -1,0 +1,457 @@
+//! (P15) Receding-horizon turn-limited orbit: the headings and airspeeds of the next few
+//! samples that keep the *sampled* range nearest the standoff radius.
+//!
+//! The model is DESIGN.md's sampled step in the target frame with the drift held constant
+//! over the horizon (the target's predicted constant-velocity motion, P13):
+//! `theta_{j+1} = theta_j + u_j`, `p_{j+1} = p_j + dt (V_j e(theta_{j+1}) + d)` with
+//! `|u_j| <= w_lim(V_j) dt` and `V_j` in the airspeed band. [`refine`] minimises
+//! `J = sum_j (|p_{j+1}| - R)^2` over the `2 H` moves by a projected Gauss-Newton
+//! (Levenberg-Marquardt) iteration on the box of limits, starting from a feasible plan and
+//! accepting only steps that lower `J`.
+
+use glam::DVec2;
+use standoff_geometry::{heading_vec, wrap_angle};
+
+use crate::UavLimits;
+
+/// Longest horizon [`refine`] plans over (samples); longer plans are cut to it.
+pub const MAX_HORIZON: usize = 24;
+
+/// The horizon (P15): the samples of one full turn at the turn-rate limit at the minimum
+/// airspeed, `ceil(2 pi / (w_lim(v_min) dt))`, so that every plan sees a whole turn
+/// (the downwind half included), within `2..=MAX_HORIZON`.
+///
+/// ```
+/// use standoff_guidance::UavLimits;
+/// use standoff_guidance::plus::horizon::full_turn_steps;
+/// let limits = UavLimits::constant_speed(10.0, 30f64.to_radians());
+/// assert_eq!(full_turn_steps(&limits, 1.0), 12);
+/// assert_eq!(full_turn_steps(&limits, 0.1), 24); // capped
+/// ```
+pub fn full_turn_steps(limits: &UavLimits, dt_s: f64) -> usize {
+    let turn = limits.turn_rate_limit_rad_s(limits.clamp_speed(0.0)) * dt_s;
+    let steps = (std::f64::consts::TAU / turn).ceil();
+    if steps.is_finite() && steps >= 2.0 {
+        (steps as usize).min(MAX_HORIZON)
+    } else if steps < 2.0 {
+        2
+    } else {
+        MAX_HORIZON
+    }
+}
+
+/// Weight of the pull toward the start plan (P15), per m^2 of move displacement: a
+/// change of one move by 1 m costs as much as 0.01 m of range error over the horizon.
+/// It breaks ties: where the start is already as good as any plan (an exact hold, P10)
+/// the refined plan stays on it instead of wandering along the circle.
+const TIE_WEIGHT: f64 = 1e-4;
+
+/// Most Gauss-Newton iterations per [`refine`] call.
+const MAX_ITERATIONS: usize = 40;
+
+/// Most damping increases (x4 each) per iteration before [`refine`] stops.
+const MAX_DAMPING_TRIES: usize = 8;
+
+/// One planned sample: the heading change taken at the sample and the airspeed flown
+/// until the next.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Move {
+    /// Heading change at the sample (rad, counter-clockwise positive).
+    pub turn_rad: f64,
+    /// Airspeed over the sample (m/s).
+    pub speed_m_s: f64,
+}
+
+/// The sampled UAV in the target frame, from the current sample on (eq. P1, DESIGN.md's
+/// heading-then-move step).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HorizonModel {
+    /// UAV position minus target position now (m).
+    pub rel_pos: DVec2,
+    /// UAV heading now, before this sample's turn (rad).
+    pub heading_rad: f64,
+    /// Drift `d = wind - target_vel`, held constant over the horizon (m/s).
+    pub drift_vel: DVec2,
+    /// Sample period (s).
+    pub dt_s: f64,
+    /// Standoff radius `R` (m).
+    pub radius_m: f64,
+    /// UAV limits.
+    pub limits: UavLimits,
+}
+
+impl HorizonModel {
+    /// True when every number is finite and the period and radius positive: the only
+    /// models [`refine`] plans for.
+    pub fn is_valid(&self) -> bool {
+        self.rel_pos.is_finite()
+            && self.heading_rad.is_finite()
+            && self.drift_vel.is_finite()
+            && self.dt_s.is_finite()
+            && self.dt_s > 0.0
+            && self.radius_m.is_finite()
+            && self.radius_m > 0.0
+            && self.limits.clamp_speed(f64::MAX) < 1e6
+    }
+
+    /// The largest heading change at airspeed `speed_m_s` (rad): `w_lim(V) dt`.
+    fn turn_bound_rad(&self, speed_m_s: f64) -> f64 {
+        self.limits.turn_rate_limit_rad_s(speed_m_s) * self.dt_s
+    }
+
+    /// Clamps every move into the limits: airspeed into the band, then the turn into the
+    /// bound at that airspeed (a NaN turn, or any turn when the bound is NaN, becomes 0).
+    pub fn project(&self, moves: &mut [Move]) {
+        for m in moves {
+            m.speed_m_s = self.limits.clamp_speed(m.speed_m_s);
+            let b = self.turn_bound_rad(m.speed_m_s);
+            m.turn_rad = if m.turn_rad.is_nan() || b.is_nan() || b < 0.0 {
+                0.0
+            } else {
+                m.turn_rad.clamp(-b, b)
+            };
+        }
+    }
+
+    /// The positions after each move, `p_1 ..= p_H`, written to `out` (as many as fit),
+    /// and the headings flown, written to `headings`.
+    fn roll_out(&self, moves: &[Move], out: &mut [DVec2], headings: &mut [f64]) {
+        let (mut p, mut theta) = (self.rel_pos, self.heading_rad);
+        for ((m, slot), h) in moves.iter().zip(out.iter_mut()).zip(headings.iter_mut()) {
+            theta += m.turn_rad;
+            p += self.dt_s * (m.speed_m_s * heading_vec(theta) + self.drift_vel);
+            *slot = p;
+            *h = theta;
+        }
+    }
+
+    /// The cost `J = sum_j (|p_{j+1}| - R)^2` of a plan (m^2).
+    ///
+    /// ```
+    /// use glam::DVec2;
+    /// use standoff_guidance::UavLimits;
+    /// use standoff_guidance::plus::horizon::{HorizonModel, Move};
+    /// // Calm air, stationary target, 10 m/s: one straight sample from (30, -5) east
+    /// // ends at (40, -5), sqrt(1625) - 30 = 10.31 m outside a 30 m circle.
+    /// let model = HorizonModel { rel_pos: DVec2::new(30.0, -5.0), heading_rad: 0.0,
+    ///     drift_vel: DVec2::ZERO, dt_s: 1.0, radius_m: 30.0,
+    ///     limits: UavLimits::constant_speed(10.0, 0.5) };
+    /// let j = model.cost(&[Move { turn_rad: 0.0, speed_m_s: 10.0 }]);
+    /// assert!((j - (1625f64.sqrt() - 30.0).powi(2)).abs() < 1e-9);
+    /// ```
+    pub fn cost(&self, moves: &[Move]) -> f64 {
+        let (mut p, mut theta, mut sum) = (self.rel_pos, self.heading_rad, 0.0);
+        for m in moves {
+            theta += m.turn_rad;
+            p += self.dt_s * (m.speed_m_s * heading_vec(theta) + self.drift_vel);
+            sum += (p.length() - self.radius_m).powi(2);
+        }
+        sum
+    }
+}
+
+/// Improves the feasible plan `moves` (at most [`MAX_HORIZON`] long; extra moves are left
+/// as they are) in place so that [`HorizonModel::cost`] is as low as the iteration finds,
+/// and returns the cost. Never raises the cost: each step is projected onto the limits
+/// ([`HorizonModel::project`]) and kept only if it lowers it.
+///
+/// The iteration (P15): with residuals `r_j = |p_{j+1}| - R`, unit radials `n_j`, and
+/// `e(theta)`, `e_perp(theta)` the heading vector and its left normal,
+/// `dr_j / dV_i = dt n_j . e(theta_{i+1})` and
+/// `dr_j / du_m = dt n_j . sum_{i = m}^{j} V_i e_perp(theta_{i+1})` (zero for `i, m > j`).
+/// Moves at a limit whose gradient points outward stay fixed; the others take the
+/// Levenberg-Marquardt step `(J^T J + lambda diag(J^T J)) delta = -J^T r`.
+///
+/// Edges: an invalid model ([`HorizonModel::is_valid`]) or an empty plan leaves `moves`
+/// unchanged (projected onto the limits) and returns its cost, which may then be NaN.
+///
+/// ```
+/// use glam::DVec2;
+/// use standoff_guidance::UavLimits;
+/// use standoff_guidance::plus::horizon::{HorizonModel, Move, refine};
+/// // Stationary target, calm air, on a 30 m circle heading north (counter-clockwise):
+/// // flying straight leaves the circle; the refined plan turns and stays near it.
+/// let model = HorizonModel { rel_pos: DVec2::new(30.0, 0.0), heading_rad: 1.7,
+///     drift_vel: DVec2::ZERO, dt_s: 1.0, radius_m: 30.0,
+///     limits: UavLimits::constant_speed(10.0, 0.5) };
+/// let mut plan = [Move { turn_rad: 0.0, speed_m_s: 10.0 }; 8];
+/// let straight = model.cost(&plan);
+/// let refined = refine(&model, &mut plan);
+/// assert!(refined < 0.01 * straight);
+/// assert!(plan.iter().all(|m| m.turn_rad > 0.0 && m.turn_rad <= 0.5));
+/// ```
+pub fn refine(model: &HorizonModel, moves: &mut [Move]) -> f64 {
+    model.project(moves);
+    let h = moves.len().min(MAX_HORIZON);
+    let moves = &mut moves[..h];
+    if h == 0 || !model.is_valid() || !model.cost(moves).is_finite() {
+        return model.cost(moves);
+    }
+    let n = 2 * h;
+    let dt = model.dt_s;
+    // Tie-break toward the start (P15): weight per variable, in m^2 per unit^2.
+    let mut start = [0.0; 2 * MAX_HORIZON];
+    let mut tie = [0.0; 2 * MAX_HORIZON];
+    for (j, m) in moves.iter().enumerate() {
+        start[j] = m.turn_rad;
+        start[h + j] = m.speed_m_s;
+        tie[j] = TIE_WEIGHT * (m.speed_m_s * dt).powi(2);
+        tie[h + j] = TIE_WEIGHT * dt * dt;
+    }
+    let total = |moves: &[Move]| {
+        let pull: f64 = moves
+            .iter()
+            .enumerate()
+            .map(|(j, m)| {
+                tie[j] * (m.turn_rad - start[j]).powi(2)
+                    + tie[h + j] * (m.speed_m_s - start[h + j]).powi(2)
+            })
+            .sum();
+        model.cost(moves) + pull
+    };
+    let mut cost = total(moves);
+    let mut res = [0.0; MAX_HORIZON];
+    let mut jac = [[0.0; 2 * MAX_HORIZON]; MAX_HORIZON];
+    let mut grad = [0.0; 2 * MAX_HORIZON];
+    let mut free = [0usize; 2 * MAX_HORIZON];
+    let mut normal = [[0.0; 2 * MAX_HORIZON]; 2 * MAX_HORIZON];
+    let mut step = [0.0; 2 * MAX_HORIZON];
+    let mut trial = [Move::default(); MAX_HORIZON];
+    let mut lambda = 1e-3;
+    for _ in 0..MAX_ITERATIONS {
+        linearise(model, moves, &mut res, &mut jac);
+        for (c, g) in grad[..n].iter_mut().enumerate() {
+            let value = if c < h {
+                moves[c].turn_rad
+            } else {
+                moves[c - h].speed_m_s
+            };
+            *g = (0..h).map(|j| jac[j][c] * res[j]).sum::<f64>() + tie[c] * (value - start[c]);
+        }
+        // Free set: drop variables held at a limit by a gradient pointing outward.
+        let mut nf = 0;
+        for (c, &g) in grad[..n].iter().enumerate() {
+            let (value, lo, hi) = bounds(model, moves, c);
+            let pinned = (value <= lo && g > 0.0) || (value >= hi && g < 0.0);
+            if !pinned {
+                free[nf] = c;
+                nf += 1;
+            }
+        }
+        if nf == 0 {
+            break;
+        }
+        let mut improved = false;
+        for _ in 0..MAX_DAMPING_TRIES {
+            for a in 0..nf {
+                for b in 0..=a {
+                    let (ca, cb) = (free[a], free[b]);
+                    let v: f64 = (0..h).map(|j| jac[j][ca] * jac[j][cb]).sum();
+                    normal[a][b] = v;
+                    normal[b][a] = v;
+                }
+                normal[a][a] += tie[free[a]];
+                normal[a][a] += lambda * normal[a][a] + 1e-12;
+                step[a] = -grad[free[a]];
+            }
+            if !cholesky_solve(&mut normal, &mut step, nf) {
+                lambda *= 10.0;
+                continue;
+            }
+            trial[..h].copy_from_slice(moves);
+            for a in 0..nf {
+                let c = free[a];
+                if c < h {
+                    trial[c].turn_rad += step[a];
+                } else {
+                    trial[c - h].speed_m_s += step[a];
+                }
+            }
+            model.project(&mut trial[..h]);
+            let trial_cost = total(&trial[..h]);
+            if trial_cost < cost {
+                let gain = cost - trial_cost;
+                moves.copy_from_slice(&trial[..h]);
+                cost = trial_cost;
+                lambda = (lambda / 3.0).max(1e-9);
+                improved = gain > 1e-10 * (1.0 + cost);
+                break;
+            }
+            lambda *= 4.0;
+        }
+        if !improved {
+            break;
+        }
+    }
+    model.cost(moves)
+}
+
+/// Residuals `r_j = |p_{j+1}| - R` of the plan `moves` (at most [`MAX_HORIZON`] long)
+/// and their Jacobian: row `j`, columns the turns `0..h`, then the speeds `h..2h`.
+fn linearise(
+    model: &HorizonModel,
+    moves: &[Move],
+    res: &mut [f64; MAX_HORIZON],
+    jac: &mut [[f64; 2 * MAX_HORIZON]; MAX_HORIZON],
+) {
+    let h = moves.len().min(MAX_HORIZON);
+    let mut pos = [DVec2::ZERO; MAX_HORIZON];
+    let mut headings = [0.0; MAX_HORIZON];
+    model.roll_out(&moves[..h], &mut pos, &mut headings);
+    let dt = model.dt_s;
+    for j in 0..h {
+        let r = pos[j].length();
+        res[j] = r - model.radius_m;
+        let radial = if r > 0.0 { pos[j] / r } else { DVec2::ZERO };
+        let mut turn_sum = DVec2::ZERO;
+        for i in (0..=j).rev() {
+            let e = heading_vec(headings[i]);
+            turn_sum += moves[i].speed_m_s * e.perp();
+            jac[j][i] = dt * radial.dot(turn_sum);
+            jac[j][h + i] = dt * radial.dot(e);
+        }
+        for c in (j + 1)..h {
+            jac[j][c] = 0.0;
+            jac[j][h + c] = 0.0;
+        }
+    }
+}
+
+/// Value and limits of variable `c` (turns `0..h`, then speeds).
+fn bounds(model: &HorizonModel, moves: &[Move], c: usize) -> (f64, f64, f64) {
+    let h = moves.len();
+    if c < h {
+        let b = model.turn_bound_rad(moves[c].speed_m_s);
+        (moves[c].turn_rad, -b, b)
+    } else {
+        let hi = model.limits.clamp_speed(f64::MAX);
+        let lo = model.limits.clamp_speed(0.0).min(hi);
+        (moves[c - h].speed_m_s, lo, hi)
+    }
+}
+
+/// Solves `a x = b` for the leading `n x n` block of the symmetric positive definite `a`
+/// in place (Cholesky; `a` is overwritten, `b` becomes `x`). False if `a` is not
+/// numerically positive definite.
+fn cholesky_solve(
+    a: &mut [[f64; 2 * MAX_HORIZON]; 2 * MAX_HORIZON],
+    b: &mut [f64; 2 * MAX_HORIZON],
+    n: usize,
+) -> bool {
+    let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
+    for j in 0..n {
+        let d = a[j][j] - dot(&a[j][..j], &a[j][..j]);
+        if d.is_nan() || d <= 0.0 {
+            return false;
+        }
+        let d = d.sqrt();
+        a[j][j] = d;
+        for i in (j + 1)..n {
+            a[i][j] = (a[i][j] - dot(&a[i][..j], &a[j][..j])) / d;
+        }
+    }
+    for i in 0..n {
+        b[i] = (b[i] - dot(&a[i][..i], &b[..i])) / a[i][i];
+    }
+    for i in (0..n).rev() {
+        let s: f64 = ((i + 1)..n).map(|k| a[k][i] * b[k]).sum();
+        b[i] = (b[i] - s) / a[i][i];
+    }
+    true
+}
+
+/// Heading after the first move of a plan, wrapped to (-pi, pi].
+pub fn first_heading_rad(model: &HorizonModel, moves: &[Move]) -> f64 {
+    wrap_angle(model.heading_rad + moves.first().map_or(0.0, |m| m.turn_rad))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn model(drift: DVec2) -> HorizonModel {
+        HorizonModel {
+            rel_pos: DVec2::new(0.0, -30.0),
+            heading_rad: 0.0,
+            drift_vel: drift,
+            dt_s: 1.0,
+            radius_m: 30.0,
+            limits: UavLimits {
+                speed_min_m_s: 10.0,
+                speed_max_m_s: 20.0,
+                turn_rate_max_rad_s: 30f64.to_radians(),
+                min_turn_radius_m: None,
+            },
+        }
+    }
+
+    #[test]
+    fn jacobian_matches_finite_differences() {
+        let mut m = model(DVec2::new(-5.0, 1.0));
+        m.dt_s = 0.7;
+        let plan: Vec<Move> = (0..6)
+            .map(|k| Move {
+                turn_rad: 0.1 * k as f64 - 0.2,
+                speed_m_s: 11.0 + k as f64,
+            })
+            .collect();
+        let mut res = [0.0; MAX_HORIZON];
+        let mut jac = [[0.0; 2 * MAX_HORIZON]; MAX_HORIZON];
+        linearise(&m, &plan, &mut res, &mut jac);
+        let step = 1e-6;
+        for c in 0..12 {
+            let residuals = |s: f64| {
+                let mut p = plan.clone();
+                if c < 6 {
+                    p[c].turn_rad += s;
+                } else {
+                    p[c - 6].speed_m_s += s;
+                }
+                let mut r = [0.0; MAX_HORIZON];
+                linearise(&m, &p, &mut r, &mut [[0.0; 2 * MAX_HORIZON]; MAX_HORIZON]);
+                r
+            };
+            let (up, down) = (residuals(step), residuals(-step));
+            for (j, row) in jac.iter().take(6).enumerate() {
+                let numeric = (up[j] - down[j]) / (2.0 * step);
+                assert_relative_eq!(numeric, row[c], epsilon = 1e-6, max_relative = 1e-6);
+            }
+        }
+        // The residuals are the cost's terms.
+        let sum: f64 = res[..6].iter().map(|r| r * r).sum();
+        assert_relative_eq!(sum, m.cost(&plan), epsilon = 1e-9);
+    }
+
+    #[test]
+    fn refine_never_raises_the_cost_and_keeps_the_limits() {
+        let m = model(DVec2::new(-5.0, 0.0));
+        let mut plan = [Move {
+            turn_rad: 0.3,
+            speed_m_s: 15.0,
+        }; 16];
+        let before = m.cost(&plan);
+        let after = refine(&m, &mut plan);
+        assert!(after < before, "{after} vs {before}");
+        assert_relative_eq!(after, m.cost(&plan), epsilon = 1e-12);
+        for mv in plan {
+            assert!((10.0..=20.0).contains(&mv.speed_m_s));
+            assert!(mv.turn_rad.abs() <= 30f64.to_radians() + 1e-15);
+        }
+    }
+
+    #[test]
+    fn invalid_models_leave_the_plan_projected() {
+        let mut m = model(DVec2::ZERO);
+        m.dt_s = f64::NAN;
+        let mut plan = [Move {
+            turn_rad: 9.0,
+            speed_m_s: f64::NAN,
+        }; 3];
+        refine(&m, &mut plan);
+        assert!(
+            plan.iter()
+                .all(|mv| mv.speed_m_s == 10.0 && mv.turn_rad.abs() < 0.6)
+        );
+    }
+}
