@@ -19,6 +19,7 @@
 //! | [`TangentAim`] | paper tangent aim, or the sample-aware chord-midpoint aim | Prop. 3(i) |
 //! | [`GuidanceLaw`], [`GuidanceMode`] | the common trait: `field`, `command`, `radius_m`; the mode each command reports | |
 //! | [`TlvfgPlus`] ([`plus`]) | `tlvfg-plus`, not in the paper: speed schedule, orbit feasibility, turn-limited orbit or radius adaptation, curvature feed-forward, station keeping, minimum drift | eq. P1-P14 |
+//! | [`plus::horizon`] | receding-horizon plan of the sampled range over one full turn, refining the turn-limited orbit and the hold | eq. P15 |
 //! | [`wind::solve_heading`], [`wind::follow_course`], [`wind::relative_velocity`] | wind triangle in the target-relative frame, best effort when infeasible | eq. 9-10 |
 //! | [`asb_bound_tlvfg`], [`asb_lvfg`] | average steady-state bias in closed form | Prop. 3(i), (ii) |
 //! | [`orbit_feasible`], [`min_orbit_radius_m`] | can the turn limit hold the orbit at all? | eq. 2 |

@@ -1,6 +1,6 @@
 //! `tlvfg-plus` (issue 9, not in the paper): T+LVFG with bearing feasibility in the
-//! target frame, speed control, curvature feed-forward, a turn-limited orbit or radius
-//! adaptation, and fallbacks.
+//! target frame, speed control, curvature feed-forward, a receding-horizon turn-limited
+//! orbit or radius adaptation, and fallbacks.
 //!
 //! [`TlvfgPlus`] keeps the paper's T+LVFG geometry (tangent approach, LVFG inside) and
 //! adds what the paper's constant-speed law lacks once the target moves fast or the wind
@@ -84,36 +84,67 @@
 //! The chord leads the tangent at `p_k` by the half turn angle `asin(L / 2 rho)`:
 //! that is the feed-forward of the orbit's curvature over one step.
 //!
-//! **(P14) Turn-limited orbit** (the default for an infeasible circle below `v_min`,
-//! [`InfeasibleOrbit::TurnLimited`]): instead of the (P8) circle, fly the *requested*
-//! circle with the chord-midpoint T+LVFG (P13) at the constant airspeed `v_min`. Where the
-//! circle needs more heading rate than the UAV has (the downwind side, P6) the sampled
-//! heading step saturates and the path widens outward; TVFG then brings it back. The
-//! closed loop settles into a non-circular pattern that every sample can fly (the UAV
-//! only ever turns within its limit) and that stays much closer to `R` than the (P9)
-//! circle: `v_min` makes the downwind heading rate `(v_min + D)^2 / (R v_min)` the
-//! smallest a constant airspeed can (P6), and the slow upwind side, where the UAV spends
-//! most of its time, lies on the circle. For issue 9's 5 m/s target (R = 30 m) the RMS
-//! about 30 m is 5.3 m (4.46 m/s drift: 3.9 m) against 13.6 m (10.6 m) on the (P9) circle,
-//! with the target always in view. The pattern is not designed but emerges from the
-//! loop, so no bound on its excursion is claimed beyond what the tests measure: over
-//! targets at 2-6 m/s it peaks less than 5 m beyond the (P9) circle (at 6 m/s about 52 m
-//! against 48.9 m, so a 50 m view can lose the target briefly there) and its RMS about
-//! `R` is always below the circle's.
+//! **(P14) Turn-limited orbit** ([`InfeasibleOrbit::TurnLimited`], and the start of P15):
+//! instead of the (P8) circle, fly the *requested* circle with the chord-midpoint T+LVFG
+//! (P13) at the constant airspeed `v_min`. Where the circle needs more heading rate than
+//! the UAV has (the downwind side, P6) the sampled heading step saturates and the path
+//! widens outward; TVFG then brings it back. The closed loop settles into a non-circular
+//! pattern that every sample can fly (the UAV only ever turns within its limit) and that
+//! stays much closer to `R` than the (P9) circle: `v_min` makes the downwind heading rate
+//! `(v_min + D)^2 / (R v_min)` the smallest a constant airspeed can (P6), and the slow
+//! upwind side, where the UAV spends most of its time, lies on the circle. For issue 9's
+//! 5 m/s target (R = 30 m) the RMS about 30 m is 5.3 m (4.46 m/s drift: 3.9 m) against
+//! 13.6 m (10.6 m) on the (P9) circle. The pattern is not designed but emerges from the
+//! loop: over targets at 2-6 m/s it peaks less than 5 m beyond the (P9) circle (at 6 m/s
+//! about 52 m against 48.9 m).
+//!
+//! **(P15) Receding-horizon plan** (the default, [`InfeasibleOrbit::RecedingHorizon`],
+//! [`horizon`]): the metric is the range at the samples, and the sampled model (P13,
+//! eq. 2) is known exactly, so the law plans the next `H` samples' heading changes
+//! `u_j` and airspeeds `V_j` to minimise
+//! `J = sum_{j=1..H} (|p_j| - R)^2 + eps sum_j ((V_j^0 dt (u_j - u_j^0))^2 + (dt (V_j - V_j^0))^2)`
+//! subject to `|u_j| <= w_lim(V_j) dt`, `V_j` in the band, with the drift held constant
+//! (the constant-velocity lead of P13), and flies the first move. `H` is one full turn at
+//! the turn limit, `ceil(2 pi / (w_lim(v_min) dt))` (12 samples at 30 deg/s, `dt = 1 s`),
+//! so every plan sees a whole downwind turn. The start `(u^0, V^0)` is a law flown over
+//! the horizon in the model: (P14) in the turn-limited orbit; in a hold (P10) both the
+//! hold and (P14), refined separately, the cheaper plan flown. The second term
+//! (`eps = 1e-4`, i.e. 1 m of move change costs as much as 1 cm of range error) only
+//! breaks ties toward the start: on an exact hold every point of the circle has `J = 0`,
+//! and without it the UAV wanders along the circle with its airspeed jumping every
+//! sample. [`horizon::refine`] is a projected Gauss-Newton (Levenberg-Marquardt)
+//! iteration on the box of limits that only accepts steps lowering `J`, so the plan is
+//! never worse than its start over the horizon. The plan is a local optimum; it is not
+//! continuous in the state. Farther than one radius outside the circle the law flies the
+//! start's command (TVFG's approach).
+//! What it buys, measured: fig13's 5 m/s target 2.77 m RMS about 30 m (4.46 m/s drift:
+//! 1.85 m), half of (P14)'s, the target always in view from the orbit on. A scratch
+//! search for closed sampled patterns (periodic, 12-29 samples per period, SLSQP from
+//! random starts) found none better than 2.70 m for `D = 5 m/s`, so (P15) is within 3%
+//! of the best pattern found. Below `v_min` in a hold (drift 6.5-7 m/s) it brings the RMS from 14-22 m
+//! (target out of view a fifth of the time) to 4-7 m; at 9.5 m/s from 1.7-2.0 to 0.25 m.
+//! Offering the hold start in the turn-limited orbit as well was measured worse (a
+//! 5 m/s target due east: 3.15 m against 2.83 m): the plan then flips between two
+//! patterns mid-turn.
 //!
 //! # Modes
 //! Each command reports its [`GuidanceMode`]: `Nominal` (requested orbit),
-//! `TurnLimited { min_circle_radius_m }` (P14, default) or `RadiusAdapted { radius_m }`
+//! `TurnLimited { min_circle_radius_m }` (P15, default, or P14) or `RadiusAdapted { radius_m }`
 //! (P8: smallest feasible circle) for an infeasible circle below `v_min`, `StationKeeping` (P10),
 //! `MinimumDrift` (P11). The mode is chosen from the drift and the limits each sample
 //! ([`TlvfgPlus::plan`]; the position only breaks near-ties below `v_min`, as
-//! hysteresis). Within a mode the command is continuous in the state; where the mode
-//! changes it can jump (e.g. requested orbit to adapted radius as the drift grows). At
+//! hysteresis). Within a mode the command is continuous in the state, except for the
+//! (P15) plan (a local optimum) and its switch at one radius outside the circle; where
+//! the mode changes it can jump (e.g. requested orbit to adapted radius as the drift
+//! grows). A (P15) hold reports `StationKeeping` whichever start won. At
 //! `D = v_max` station keeping and minimum drift coincide (`a = -d` at `v_max`), and the
 //! station lies on the circle the orbit would fly.
 //! [`report::ModeTally`] counts the modes of a run and words the summary sentence.
 //!
 //! # Not done
+//! - The nominal orbit is not refined by (P15): it keeps the chord-midpoint polygon and its
+//!   Prop. 3(i) sampled bias (0.41 m at `v_min`), which the plan could bring to about
+//!   zero by putting the vertices on the circle, at the plan's cost on every sample.
 //! - A *crab orbit* exists where station keeping is used: for `v_min < D < v_max` the
 //!   circle can be flown heading into the drift with a small relative speed
 //!   `s <= min(D - v_min, v_max - D)` (airspeed `|s t_hat - d|` in the band, heading rate
@@ -139,8 +170,9 @@ pub use orbit::{OrbitPlan, forward_orbit_radius_bound_m, orbit_turn_ratio, plan_
 pub use report::ModeTally;
 
 /// `tlvfg-plus`: T+LVFG with speed schedule (P7), feasibility check (P8), a turn-limited
-/// orbit (P14, default) or radius adaptation (P8) for an infeasible circle, curvature
-/// feed-forward and lead (P13), station keeping (P10) and minimum drift (P11). See
+/// orbit (P15 receding-horizon by default, or P14) or radius adaptation (P8) for an
+/// infeasible circle, curvature feed-forward and lead (P13), station keeping (P10, refined
+/// by P15) and minimum drift (P11). See
 /// [`crate::plus`] for the equations.
 ///
 /// ```
@@ -170,20 +202,24 @@ pub struct TlvfgPlus {
 }
 
 /// What [`TlvfgPlus`] flies when the requested circle needs more heading rate than the
-/// UAV has while the drift is below `v_min` (eq. P8-P9, P14).
+/// UAV has while the drift is below `v_min` (eq. P8-P9, P14, P15).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum InfeasibleOrbit {
     /// (P15) The (P14) pattern refined each sample by a receding-horizon plan of the next
     /// [`horizon::full_turn_steps`] samples that keeps the sampled range nearest the
-    /// requested radius ([`GuidanceMode::TurnLimited`]).
+    /// requested radius ([`GuidanceMode::TurnLimited`]; fig13, 5 m/s target: RMS 2.8 m
+    /// about 30 m). Station keeping (P10) is refined the same way.
     #[default]
     RecedingHorizon,
     /// (P14) The requested circle at the minimum airspeed, with the turn limit widening
     /// its downwind side ([`GuidanceMode::TurnLimited`]): not a circle, but much closer
     /// to the requested range (fig13, 5 m/s target: RMS 5.3 m about 30 m against 13.6 m).
+    /// Station keeping is the plain (P10) hold. Costs no plan: about 50x cheaper than
+    /// [`InfeasibleOrbit::RecedingHorizon`] per command.
     TurnLimited,
     /// (P8) The smallest circle that can be flown exactly
     /// ([`GuidanceMode::RadiusAdapted`]): constant range, but that much farther out.
+    /// Station keeping is the plain (P10) hold.
     AdaptRadius,
 }
 
