@@ -120,8 +120,8 @@
 //! What it buys, measured: fig13's 5 m/s target 2.77 m RMS about 30 m (4.46 m/s drift:
 //! 1.85 m), half of (P14)'s, the target always in view from the orbit on. A scratch
 //! search for closed sampled patterns (periodic, 12-29 samples per period, SLSQP from
-//! random starts) found none better than 2.70 m for `D = 5 m/s`, so (P15) is within 3%
-//! of the best pattern found. Below `v_min` in a hold (drift 6.5-7 m/s) it brings the RMS from 14-22 m
+//! random starts) found none better than 2.70 m for `D = 5 m/s` (1.82 m for 4.46 m/s),
+//! so (P15) is within 3% of the best patterns found. Below `v_min` in a hold (drift 6.5-7 m/s) it brings the RMS from 14-22 m
 //! (target out of view a fifth of the time) to 4-7 m; at 9.5 m/s from 1.7-2.0 to 0.25 m.
 //! Offering the hold start in the turn-limited orbit as well was measured worse (a
 //! 5 m/s target due east: 3.15 m against 2.83 m): the plan then flips between two
