@@ -3,6 +3,7 @@
 //! adapt its radius, hold station or minimise the drift).
 
 use std::f64::consts::TAU;
+use std::sync::OnceLock;
 
 use glam::DVec2;
 use standoff_geometry::{angle_of, wrap_angle};
@@ -112,39 +113,179 @@ pub fn orbit_turn_ratio(
     direction: OrbitDirection,
     limits: &UavLimits,
 ) -> f64 {
-    let d = if drift_vel.is_finite() {
-        drift_vel
-    } else {
-        DVec2::ZERO
-    };
-    let (lo, hi) = speed_band(limits);
-    let axis = d.try_normalize().unwrap_or(DVec2::X);
-    let sigma = direction.sign();
-    let dphi = TAU / PHASES as f64;
-    let mut pts = Vec::with_capacity(PHASES);
-    for j in 0..PHASES {
-        let t_hat = DVec2::from_angle(sigma * dphi * j as f64).rotate(axis);
-        let Some((v, s)) = schedule_at(t_hat, d, rel_speed_m_s, lo, hi) else {
+    OrbitSamples::new(drift_vel, rel_speed_m_s, direction, limits).exact_ratio()
+}
+
+/// Phase step of the samples (rad).
+const DPHI: f64 = TAU / PHASES as f64;
+
+/// Unit orbit tangents at the sampled phases relative to the drift axis,
+/// `from_angle(sigma dphi j)`, computed once for each direction with exactly the
+/// expression a per-call evaluation would use, so the bits are the same.
+fn phase_tangents(direction: OrbitDirection) -> &'static [DVec2; PHASES] {
+    static TANGENTS: OnceLock<[[DVec2; PHASES]; 2]> = OnceLock::new();
+    let [ccw, cw] = TANGENTS.get_or_init(|| {
+        [OrbitDirection::Ccw, OrbitDirection::Cw].map(|dir| {
+            let sigma = dir.sign();
+            std::array::from_fn(|j| DVec2::from_angle(sigma * DPHI * j as f64))
+        })
+    });
+    match direction {
+        OrbitDirection::Ccw => ccw,
+        OrbitDirection::Cw => cw,
+    }
+}
+
+/// One sampled phase of the orbit: air velocity `s t_hat - d` (m/s), airspeed (m/s),
+/// relative speed `s` (m/s) and `1 / s`.
+#[derive(Clone, Copy, Default)]
+struct PhasePoint {
+    air_vel: DVec2,
+    airspeed_m_s: f64,
+    rel_speed_m_s: f64,
+    inv_rel_speed: f64,
+}
+
+/// The sampled relative orbit of one schedule (drift `d`, nominal relative speed `s0`):
+/// what [`orbit_turn_ratio`] evaluates ([`Self::exact_ratio`]), and a cheap lower bound of
+/// it ([`Self::downwind_ratio`]).
+struct OrbitSamples<'a> {
+    drift_vel: DVec2,
+    rel_speed_m_s: f64,
+    band: (f64, f64),
+    axis: DVec2,
+    tangents: &'static [DVec2; PHASES],
+    limits: &'a UavLimits,
+}
+
+impl<'a> OrbitSamples<'a> {
+    /// The samples for drift `drift_vel` (a non-finite drift counts as zero).
+    fn new(
+        drift_vel: DVec2,
+        rel_speed_m_s: f64,
+        direction: OrbitDirection,
+        limits: &'a UavLimits,
+    ) -> Self {
+        let d = if drift_vel.is_finite() {
+            drift_vel
+        } else {
+            DVec2::ZERO
+        };
+        Self {
+            drift_vel: d,
+            rel_speed_m_s,
+            band: speed_band(limits),
+            axis: d.try_normalize().unwrap_or(DVec2::X),
+            tangents: phase_tangents(direction),
+            limits,
+        }
+    }
+
+    /// Phase `j` (`j = 0` downwind), or `None` when it cannot be flown ([`schedule_at`]).
+    fn point(&self, j: usize) -> Option<PhasePoint> {
+        let t_hat = self.tangents[j].rotate(self.axis);
+        let d = self.drift_vel;
+        let (lo, hi) = self.band;
+        schedule_at(t_hat, d, self.rel_speed_m_s, lo, hi).map(|(v, s)| PhasePoint {
+            air_vel: s * t_hat - d,
+            airspeed_m_s: v,
+            rel_speed_m_s: s,
+            inv_rel_speed: 1.0 / s,
+        })
+    }
+
+    /// Needed heading rate over the turn-rate limit at `cur`, by central differences of
+    /// the air-velocity headings of its neighbours (may be non-finite).
+    fn ratio(&self, prev: (f64, &PhasePoint), cur: &PhasePoint, next: (f64, &PhasePoint)) -> f64 {
+        let ((th_prev, prev), (th_next, next)) = (prev, next);
+        // Time over the two half-intervals at radius 1 (mean of 1/s over each interval).
+        let dt = 0.5 * DPHI * (prev.inv_rel_speed + 2.0 / cur.rel_speed_m_s + next.inv_rel_speed);
+        let rate = wrap_angle(th_next - th_prev).abs() / dt;
+        let limit = self.limits.turn_rate_limit_rad_s(cur.airspeed_m_s);
+        if rate == 0.0 { 0.0 } else { rate / limit }
+    }
+
+    /// Whether [`Self::ratio`] at `cur` is certainly at most `worst`, decided without the
+    /// headings (no `atan2`). The ratio is the turn between the neighbours' air velocities
+    /// `a`, `b` over `dt limit`, and that turn is at most its tangent `|a x b| / (a . b)`;
+    /// the test `|a x b| (1 + 1e-6) + 1e-12 (a . b) <= worst dt limit (a . b) (1 - 1e-6)`
+    /// leaves margins far above every rounding involved (the headings' `atan2` and wrap,
+    /// `dt` from `2 (1 / s)` here, these products: all below 1e-13). That holds in the
+    /// range checked, every quantity within 1e-50..1e50 and a turn under 60 degrees;
+    /// outside it the answer is `false` (the phase is evaluated).
+    fn ratio_at_most(
+        &self,
+        prev: &PhasePoint,
+        cur: &PhasePoint,
+        next: &PhasePoint,
+        worst: f64,
+    ) -> bool {
+        let (a, b) = (prev.air_vel, next.air_vel);
+        let cross = a.perp_dot(b).abs();
+        let dot = a.dot(b);
+        // At least |a| |b|; with dot >= scale / 2 the turn is under 60 degrees.
+        let scale = 0.5 * (a.length_squared() + b.length_squared());
+        let dt = 0.5 * DPHI * (prev.inv_rel_speed + 2.0 * cur.inv_rel_speed + next.inv_rel_speed);
+        let limit = self.limits.turn_rate_limit_rad_s(cur.airspeed_m_s);
+        let sane = |x: f64| (1e-50..=1e50).contains(&x);
+        sane(scale)
+            && sane(dt)
+            && sane(limit)
+            && sane(worst)
+            && dot >= 0.5 * scale
+            && cross * (1.0 + 1e-6) + 1e-12 * dot <= worst * dt * limit * dot * (1.0 - 1e-6)
+    }
+
+    /// [`orbit_turn_ratio`]: the largest ratio over all phases, `+inf` when a phase
+    /// cannot be flown or a ratio is not finite. The phases that [`Self::ratio_at_most`]
+    /// shows cannot raise the maximum so far are skipped (downwind, phase 0, where the
+    /// heading rate usually peaks, comes first): the result is the same, bit for bit.
+    fn exact_ratio(&self) -> f64 {
+        let mut pts = [PhasePoint::default(); PHASES];
+        for (j, p) in pts.iter_mut().enumerate() {
+            let Some(point) = self.point(j) else {
+                return f64::INFINITY;
+            };
+            *p = point;
+        }
+        let mut headings = [None; PHASES];
+        let mut heading = |j: usize| *headings[j].get_or_insert_with(|| angle_of(pts[j].air_vel));
+        let mut worst: f64 = 0.0;
+        for j in 0..PHASES {
+            let (jp, jn) = ((j + PHASES - 1) % PHASES, (j + 1) % PHASES);
+            let (prev, cur, next) = (&pts[jp], &pts[j], &pts[jn]);
+            if self.ratio_at_most(prev, cur, next, worst) {
+                continue;
+            }
+            let ratio = self.ratio((heading(jp), prev), cur, (heading(jn), next));
+            if !ratio.is_finite() {
+                return f64::INFINITY;
+            }
+            worst = worst.max(ratio);
+        }
+        worst
+    }
+
+    /// The ratio at the downwind phase alone (phase 0, where the heading rate usually
+    /// peaks): a lower bound of [`Self::exact_ratio`], and equal to it when `+inf` (a
+    /// neighbour cannot be flown or the ratio is not finite).
+    fn downwind_ratio(&self) -> f64 {
+        let (Some(prev), Some(cur), Some(next)) =
+            (self.point(PHASES - 1), self.point(0), self.point(1))
+        else {
             return f64::INFINITY;
         };
-        pts.push((angle_of(s * t_hat - d), v, s));
-    }
-    let mut worst: f64 = 0.0;
-    for j in 0..PHASES {
-        let (th_prev, _, s_prev) = pts[(j + PHASES - 1) % PHASES];
-        let (_, v, s) = pts[j];
-        let (th_next, _, s_next) = pts[(j + 1) % PHASES];
-        // Time over the two half-intervals at radius 1 (mean of 1/s over each interval).
-        let dt = 0.5 * dphi * (1.0 / s_prev + 2.0 / s + 1.0 / s_next);
-        let rate = wrap_angle(th_next - th_prev).abs() / dt;
-        let limit = limits.turn_rate_limit_rad_s(v);
-        let ratio = if rate == 0.0 { 0.0 } else { rate / limit };
-        if !ratio.is_finite() {
-            return f64::INFINITY;
+        let ratio = self.ratio(
+            (angle_of(prev.air_vel), &prev),
+            &cur,
+            (angle_of(next.air_vel), &next),
+        );
+        if ratio.is_finite() {
+            ratio
+        } else {
+            f64::INFINITY
         }
-        worst = worst.max(ratio);
     }
-    worst
 }
 
 /// Lower bound on the radius of any forward relative orbit (eq. P9): at the downwind
@@ -211,6 +352,10 @@ pub struct OrbitPlan {
 /// - Else [`GuidanceMode::RadiusAdapted`] with the smallest feasible radius over the
 ///   schedules tried (if none is finite: [`GuidanceMode::MinimumDrift`]).
 ///
+/// Each schedule is first bounded by its downwind ratio; only the schedules that can
+/// decide the plan are evaluated over all phases, so the plan is the one a full
+/// evaluation of every schedule gives, bit for bit, at a fraction of the cost.
+///
 /// Edges: a non-finite drift counts as zero; a NaN or negative radius as 0.
 pub fn plan_orbit(
     radius_m: f64,
@@ -236,30 +381,36 @@ pub fn plan_orbit(
     if dd > hi || hi == 0.0 {
         return no_orbit(GuidanceMode::MinimumDrift);
     }
-    let mut best: Option<(f64, f64)> = None; // (min radius, s0)
-    for k in 0..SPEED_STEPS {
+    // Pass 1, slowest schedule first: the first that flies the requested radius is the
+    // nominal orbit. A schedule whose downwind ratio alone exceeds the radius cannot, and
+    // is kept with that lower bound of its ratio for pass 2 (usually it is the ratio).
+    let steps = if lo == hi { 1 } else { SPEED_STEPS };
+    let mut tried = [(f64::INFINITY, 0.0); SPEED_STEPS]; // (lower bound of min radius, s0)
+    let mut n_tried = 0;
+    for k in 0..steps {
         let v_dw = lo + (hi - lo) * k as f64 / (SPEED_STEPS - 1) as f64;
         let s0 = dd + v_dw;
         if s0 <= 0.0 {
             continue;
         }
-        let r_min = orbit_turn_ratio(d, s0, direction, limits);
+        let samples = OrbitSamples::new(d, s0, direction, limits);
+        let mut r_min = samples.downwind_ratio();
         if r_min <= radius {
-            return OrbitPlan {
-                mode: GuidanceMode::Nominal,
-                radius_m: radius,
-                rel_speed_m_s: s0,
-                min_radius_m: r_min,
-                hold_excursion_m: f64::INFINITY,
-            };
+            r_min = samples.exact_ratio();
+            if r_min <= radius {
+                return OrbitPlan {
+                    mode: GuidanceMode::Nominal,
+                    radius_m: radius,
+                    rel_speed_m_s: s0,
+                    min_radius_m: r_min,
+                    hold_excursion_m: f64::INFINITY,
+                };
+            }
         }
-        if best.is_none_or(|(r, _)| r_min < r) {
-            best = Some((r_min, s0));
-        }
-        if lo == hi {
-            break;
-        }
+        tried[n_tried] = (r_min, s0);
+        n_tried += 1;
     }
+    let best = best_schedule(&tried[..n_tried], direction, d, limits);
     let (best_r, best_s0) = best.unwrap_or((f64::INFINITY, 0.0));
     let hold = |hold_excursion_m| OrbitPlan {
         mode: GuidanceMode::StationKeeping,
@@ -290,6 +441,39 @@ pub fn plan_orbit(
         },
         _ => no_orbit(GuidanceMode::MinimumDrift),
     }
+}
+
+/// The schedule with the smallest min radius among `tried` (`(lower bound of its min
+/// radius, s0)`, slowest first, as left by [`plan_orbit`]'s first pass), the slowest among
+/// equals, as `(exact min radius, s0)`; `None` when nothing was tried.
+///
+/// The schedule with the smallest bound is evaluated exactly first; any other can only
+/// beat the best so far if its bound is not above it, and only those are evaluated.
+fn best_schedule(
+    tried: &[(f64, f64)],
+    direction: OrbitDirection,
+    d: DVec2,
+    limits: &UavLimits,
+) -> Option<(f64, f64)> {
+    let exact = |s0| OrbitSamples::new(d, s0, direction, limits).exact_ratio();
+    let mut start = 0;
+    for (i, &(bound, _)) in tried.iter().enumerate() {
+        if bound < tried[start].0 {
+            start = i;
+        }
+    }
+    let &(_, start_s0) = tried.get(start)?;
+    let (mut best_i, mut best_r) = (start, exact(start_s0));
+    for (i, &(bound, s0)) in tried.iter().enumerate() {
+        if i == start || bound > best_r {
+            continue;
+        }
+        let r = exact(s0);
+        if r < best_r || (r == best_r && i < best_i) {
+            (best_i, best_r) = (i, r);
+        }
+    }
+    Some((best_r, tried[best_i].1))
 }
 
 #[cfg(test)]
@@ -385,6 +569,143 @@ mod tests {
         assert_eq!(p.mode, GuidanceMode::StationKeeping);
         let p = plan_orbit(30.0, ccw, DVec2::new(0.0, -22.0), &l);
         assert_eq!(p.mode, GuidanceMode::MinimumDrift);
+    }
+
+    /// The per-call evaluation `orbit_turn_ratio` had before the tangent table and the
+    /// early exit: every phase, `from_angle` each time, all points before any ratio.
+    fn reference_turn_ratio(d: DVec2, s0: f64, direction: OrbitDirection, l: &UavLimits) -> f64 {
+        let (lo, hi) = speed_band(l);
+        let axis = d.try_normalize().unwrap_or(DVec2::X);
+        let dphi = TAU / PHASES as f64;
+        let mut pts = Vec::new();
+        for j in 0..PHASES {
+            let t_hat = DVec2::from_angle(direction.sign() * dphi * j as f64).rotate(axis);
+            let Some((v, s)) = schedule_at(t_hat, d, s0, lo, hi) else {
+                return f64::INFINITY;
+            };
+            pts.push((angle_of(s * t_hat - d), v, s));
+        }
+        let mut worst: f64 = 0.0;
+        for j in 0..PHASES {
+            let (th_prev, _, s_prev) = pts[(j + PHASES - 1) % PHASES];
+            let (_, v, s) = pts[j];
+            let (th_next, _, s_next) = pts[(j + 1) % PHASES];
+            let dt = 0.5 * dphi * (1.0 / s_prev + 2.0 / s + 1.0 / s_next);
+            let rate = wrap_angle(th_next - th_prev).abs() / dt;
+            let limit = l.turn_rate_limit_rad_s(v);
+            let ratio = if rate == 0.0 { 0.0 } else { rate / limit };
+            if !ratio.is_finite() {
+                return f64::INFINITY;
+            }
+            worst = worst.max(ratio);
+        }
+        worst
+    }
+
+    fn some_limits() -> [UavLimits; 3] {
+        let mut min_radius = band_limits();
+        min_radius.min_turn_radius_m = Some(40.0);
+        [
+            band_limits(),
+            min_radius,
+            UavLimits::constant_speed(14.0, 30f64.to_radians()),
+        ]
+    }
+
+    fn some_drifts() -> Vec<DVec2> {
+        let mut drifts = vec![DVec2::ZERO];
+        for (i, dd) in [0.5, 3.0, 5.0, 9.0, 9.999, 10.0, 11.0, 13.0, 16.0, 19.9]
+            .iter()
+            .enumerate()
+        {
+            drifts.push(*dd * DVec2::from_angle(0.7 * i as f64 - 2.0));
+        }
+        drifts
+    }
+
+    #[test]
+    fn skipping_phases_keeps_the_ratio_bit_for_bit() {
+        // A dense grid of drifts and schedules, some infeasible, some clamped, for limits
+        // with a speed band, a minimum turn radius, a band down to 0 and one speed.
+        let mut limits = some_limits().to_vec();
+        limits.push(UavLimits {
+            speed_min_m_s: 0.0,
+            ..band_limits()
+        });
+        for l in &limits {
+            for m in 0..30 {
+                for i in 0..12 {
+                    let d = 0.7 * m as f64 * DVec2::from_angle(0.55 * i as f64 + 0.1);
+                    for ds in [0.0, 5.0, 10.0, 15.0, 20.0, 25.0] {
+                        let s0 = d.length() + ds;
+                        for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
+                            let exact = reference_turn_ratio(d, s0, dir, l);
+                            let r = orbit_turn_ratio(d, s0, dir, l);
+                            assert_eq!(r.to_bits(), exact.to_bits(), "{d} {s0} {dir:?} {l:?}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn downwind_ratio_is_a_lower_bound_exact_when_infinite() {
+        for l in some_limits() {
+            for d in some_drifts() {
+                for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
+                    for s0 in [d.length() + 10.0, d.length() + 14.0, 21.0] {
+                        let exact = reference_turn_ratio(d, s0, dir, &l);
+                        let r = OrbitSamples::new(d, s0, dir, &l).downwind_ratio();
+                        assert!(r <= exact, "{d} {s0} {dir:?}: {r} > {exact}");
+                        if r == f64::INFINITY {
+                            assert_eq!(exact, f64::INFINITY);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn plan_matches_a_brute_force_scan_of_every_schedule() {
+        for l in some_limits() {
+            let (lo, hi) = speed_band(&l);
+            for d in some_drifts() {
+                for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
+                    for radius in [0.0, 30.0, 45.0, 60.0, 250.0] {
+                        // Every schedule in full: the first (slowest) that flies the radius,
+                        // else the smallest min radius (the slowest among equals).
+                        let mut nominal = None;
+                        let mut best: Option<(f64, f64)> = None;
+                        let steps = if lo == hi { 1 } else { SPEED_STEPS };
+                        for k in 0..steps {
+                            let v_dw = lo + (hi - lo) * k as f64 / (SPEED_STEPS - 1) as f64;
+                            let s0 = d.length() + v_dw;
+                            let r = reference_turn_ratio(d, s0, dir, &l);
+                            if r <= radius && nominal.is_none() {
+                                nominal = Some((r, s0));
+                            }
+                            if best.is_none_or(|(b, _)| r < b) {
+                                best = Some((r, s0));
+                            }
+                        }
+                        let p = plan_orbit(radius, dir, d, &l);
+                        let got = (p.min_radius_m.to_bits(), p.rel_speed_m_s.to_bits());
+                        let bits = |(r, s0): (f64, f64)| (r.to_bits(), s0.to_bits());
+                        let case = format!("{d} {dir:?} R {radius} {l:?}: {p:?}");
+                        match (p.mode, nominal) {
+                            (GuidanceMode::Nominal, Some(n)) => assert_eq!(got, bits(n), "{case}"),
+                            (GuidanceMode::MinimumDrift, None) => {
+                                assert!(best.is_none_or(|(b, _)| b == f64::INFINITY), "{case}")
+                            }
+                            (_, None) => assert_eq!(got, bits(best.unwrap()), "{case}"),
+                            _ => panic!("{case}: nominal {nominal:?}"),
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]
