@@ -114,14 +114,15 @@ impl HorizonModel {
     }
 
     /// The positions after each move, `p_1 ..= p_H`, written to `out` (as many as fit),
-    /// and the headings flown, written to `headings`.
-    fn roll_out(&self, moves: &[Move], out: &mut [DVec2], headings: &mut [f64]) {
+    /// and the unit heading vectors flown, written to `headings`.
+    fn roll_out(&self, moves: &[Move], out: &mut [DVec2], headings: &mut [DVec2]) {
         let (mut p, mut theta) = (self.rel_pos, self.heading_rad);
         for ((m, slot), h) in moves.iter().zip(out.iter_mut()).zip(headings.iter_mut()) {
             theta += m.turn_rad;
-            p += self.dt_s * (m.speed_m_s * heading_vec(theta) + self.drift_vel);
+            let e = heading_vec(theta);
+            p += self.dt_s * (m.speed_m_s * e + self.drift_vel);
             *slot = p;
-            *h = theta;
+            *h = e;
         }
     }
 
@@ -214,6 +215,7 @@ pub fn refine(model: &HorizonModel, moves: &mut [Move]) -> f64 {
     let mut jac = [[0.0; 2 * MAX_HORIZON]; MAX_HORIZON];
     let mut grad = [0.0; 2 * MAX_HORIZON];
     let mut free = [0usize; 2 * MAX_HORIZON];
+    let mut gauss = [[0.0; 2 * MAX_HORIZON]; 2 * MAX_HORIZON];
     let mut normal = [[0.0; 2 * MAX_HORIZON]; 2 * MAX_HORIZON];
     let mut step = [0.0; 2 * MAX_HORIZON];
     let mut trial = [Move::default(); MAX_HORIZON];
@@ -241,17 +243,19 @@ pub fn refine(model: &HorizonModel, moves: &mut [Move]) -> f64 {
         if nf == 0 {
             break;
         }
+        // J^T J + tie over the free variables (lower triangle), damped below per try.
+        for a in 0..nf {
+            for b in 0..=a {
+                let (ca, cb) = (free[a], free[b]);
+                gauss[a][b] = (0..h).map(|j| jac[j][ca] * jac[j][cb]).sum();
+            }
+            gauss[a][a] += tie[free[a]];
+        }
         let mut improved = false;
         for _ in 0..MAX_DAMPING_TRIES {
             for a in 0..nf {
-                for b in 0..=a {
-                    let (ca, cb) = (free[a], free[b]);
-                    let v: f64 = (0..h).map(|j| jac[j][ca] * jac[j][cb]).sum();
-                    normal[a][b] = v;
-                    normal[b][a] = v;
-                }
-                normal[a][a] += tie[free[a]];
-                normal[a][a] += lambda * normal[a][a] + 1e-12;
+                normal[a][..a].copy_from_slice(&gauss[a][..a]);
+                normal[a][a] = gauss[a][a] + (lambda * gauss[a][a] + 1e-12);
                 step[a] = -grad[free[a]];
             }
             if !cholesky_solve(&mut normal, &mut step, nf) {
@@ -296,7 +300,7 @@ fn linearise(
 ) {
     let h = moves.len().min(MAX_HORIZON);
     let mut pos = [DVec2::ZERO; MAX_HORIZON];
-    let mut headings = [0.0; MAX_HORIZON];
+    let mut headings = [DVec2::ZERO; MAX_HORIZON];
     model.roll_out(&moves[..h], &mut pos, &mut headings);
     let dt = model.dt_s;
     for j in 0..h {
@@ -305,7 +309,7 @@ fn linearise(
         let radial = if r > 0.0 { pos[j] / r } else { DVec2::ZERO };
         let mut turn_sum = DVec2::ZERO;
         for i in (0..=j).rev() {
-            let e = heading_vec(headings[i]);
+            let e = headings[i];
             turn_sum += moves[i].speed_m_s * e.perp();
             jac[j][i] = dt * radial.dot(turn_sum);
             jac[j][h + i] = dt * radial.dot(e);
