@@ -214,8 +214,9 @@ pub enum InfeasibleOrbit {
     /// (P14) The requested circle at the minimum airspeed, with the turn limit widening
     /// its downwind side ([`GuidanceMode::TurnLimited`]): not a circle, but much closer
     /// to the requested range (fig13, 5 m/s target: RMS 5.3 m about 30 m against 13.6 m).
-    /// Station keeping is the plain (P10) hold. Costs no plan: about 50x cheaper than
-    /// [`InfeasibleOrbit::RecedingHorizon`] per command.
+    /// Station keeping is the plain (P10) hold. No plan: about 8 us per command against
+    /// about 90 us (orbit) and 220 us (hold) for [`InfeasibleOrbit::RecedingHorizon`]
+    /// (`docs/performance.md`).
     TurnLimited,
     /// (P8) The smallest circle that can be flown exactly
     /// ([`GuidanceMode::RadiusAdapted`]): constant range, but that much farther out.
