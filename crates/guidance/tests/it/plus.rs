@@ -41,32 +41,21 @@ impl Run {
         let s = &self.ranges[from..];
         s.iter().filter(|r| **r <= fov).count() as f64 / s.len() as f64
     }
-    /// Share of second-half steps that turn about the target in `dir` (sign of
-    /// `p_k x p_{k+1}`).
-    fn share_turning(&self, dir: OrbitDirection) -> f64 {
+    /// The angle each second-half step turns about the target, counted positive in `dir`.
+    fn step_angles(&self, dir: OrbitDirection) -> Vec<f64> {
+        let sign = dir.sign();
         let s = &self.rel_pos[self.rel_pos.len() / 2..];
-        let sign = if dir == OrbitDirection::Ccw {
-            1.0
-        } else {
-            -1.0
-        };
-        let n = s
-            .windows(2)
-            .filter(|w| sign * w[0].perp_dot(w[1]) > 0.0)
-            .count();
-        n as f64 / (s.len() - 1) as f64
+        s.windows(2).map(|w| sign * w[0].angle_to(w[1])).collect()
+    }
+    /// Share of second-half steps that turn about the target in `dir`.
+    fn share_turning(&self, dir: OrbitDirection) -> f64 {
+        let a = self.step_angles(dir);
+        a.iter().filter(|x| **x > 0.0).count() as f64 / a.len() as f64
     }
     /// Turns about the target over the second half, counted in `dir` (negative: the
     /// other way).
     fn turns_about_target(&self, dir: OrbitDirection) -> f64 {
-        let s = &self.rel_pos[self.rel_pos.len() / 2..];
-        let sign = if dir == OrbitDirection::Ccw {
-            1.0
-        } else {
-            -1.0
-        };
-        let swept: f64 = s.windows(2).map(|w| w[0].angle_to(w[1])).sum();
-        sign * swept / std::f64::consts::TAU
+        self.step_angles(dir).iter().sum::<f64>() / std::f64::consts::TAU
     }
     /// Largest range over the second half.
     fn max_second_half(&self) -> f64 {
