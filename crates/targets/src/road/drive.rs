@@ -133,29 +133,10 @@ impl RoadNetwork {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::RoadEdge;
+    use crate::road::network::tests::line;
     use approx::assert_abs_diff_eq;
     use glam::DVec2;
     use rand::SeedableRng;
-
-    fn line(oneway: bool) -> RoadNetwork {
-        RoadNetwork::new(
-            vec![DVec2::ZERO, DVec2::new(10.0, 0.0), DVec2::new(20.0, 0.0)],
-            &[
-                RoadEdge {
-                    from: 0,
-                    to: 1,
-                    oneway,
-                },
-                RoadEdge {
-                    from: 1,
-                    to: 2,
-                    oneway,
-                },
-            ],
-        )
-        .unwrap()
-    }
 
     #[test]
     fn one_way_dead_end_gets_stuck() {

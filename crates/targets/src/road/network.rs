@@ -445,13 +445,15 @@ impl RoadNetwork {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use approx::assert_abs_diff_eq;
     use rand::SeedableRng;
     use rand_pcg::Pcg64;
 
-    fn line(oneway: bool) -> RoadNetwork {
+    /// Two 10 m edges in a line along x, 0 -> 1 -> 2 (one-way or not): the fixture of the
+    /// road unit tests.
+    pub(crate) fn line(oneway: bool) -> RoadNetwork {
         RoadNetwork::new(
             vec![DVec2::ZERO, DVec2::new(10.0, 0.0), DVec2::new(20.0, 0.0)],
             &[
