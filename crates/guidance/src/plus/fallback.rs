@@ -128,24 +128,11 @@ fn finite_or_zero(v: DVec2) -> DVec2 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{UavLimits, UavState};
     use approx::assert_abs_diff_eq;
     use standoff_geometry::heading_vec;
 
     fn input(rel_pos: DVec2, wind_vel: DVec2) -> GuidanceInput {
-        GuidanceInput {
-            rel_pos,
-            target_vel: DVec2::ZERO,
-            wind_vel,
-            uav: UavState::new(rel_pos, 0.0, 15.0),
-            limits: UavLimits {
-                speed_min_m_s: 10.0,
-                speed_max_m_s: 20.0,
-                turn_rate_max_rad_s: 30f64.to_radians(),
-                min_turn_radius_m: None,
-            },
-            dt_s: 1.0,
-        }
+        crate::plus::tests::input(rel_pos, DVec2::ZERO, wind_vel)
     }
 
     #[test]

@@ -381,12 +381,7 @@ mod tests {
             drift_vel: drift,
             dt_s: 1.0,
             radius_m: 30.0,
-            limits: UavLimits {
-                speed_min_m_s: 10.0,
-                speed_max_m_s: 20.0,
-                turn_rate_max_rad_s: 30f64.to_radians(),
-                min_turn_radius_m: None,
-            },
+            limits: crate::plus::tests::band_limits(),
         }
     }
 

@@ -453,23 +453,30 @@ impl GuidanceLaw for TlvfgPlus {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::UavLimits;
     use approx::assert_abs_diff_eq;
 
-    fn input(rel_pos: DVec2, target_vel: DVec2, wind_vel: DVec2) -> GuidanceInput {
+    /// Issue 9's UAV: 10-20 m/s, 30 deg/s (the fixture of the plus unit tests).
+    pub(crate) fn band_limits() -> UavLimits {
+        UavLimits {
+            speed_min_m_s: 10.0,
+            speed_max_m_s: 20.0,
+            turn_rate_max_rad_s: 30f64.to_radians(),
+            min_turn_radius_m: None,
+        }
+    }
+
+    /// An input with [`band_limits`], `dt = 1 s`, the UAV at `rel_pos` heading east at
+    /// 14 m/s.
+    pub(crate) fn input(rel_pos: DVec2, target_vel: DVec2, wind_vel: DVec2) -> GuidanceInput {
         GuidanceInput {
             rel_pos,
             target_vel,
             wind_vel,
             uav: UavState::new(rel_pos, 0.0, 14.0),
-            limits: UavLimits {
-                speed_min_m_s: 10.0,
-                speed_max_m_s: 20.0,
-                turn_rate_max_rad_s: 30f64.to_radians(),
-                min_turn_radius_m: None,
-            },
+            limits: band_limits(),
             dt_s: 1.0,
         }
     }

@@ -481,14 +481,7 @@ mod tests {
     use super::*;
     use approx::assert_abs_diff_eq;
 
-    fn band_limits() -> UavLimits {
-        UavLimits {
-            speed_min_m_s: 10.0,
-            speed_max_m_s: 20.0,
-            turn_rate_max_rad_s: 30f64.to_radians(),
-            min_turn_radius_m: None,
-        }
-    }
+    use crate::plus::tests::band_limits;
 
     #[test]
     fn p5_matches_the_heading_of_a_flown_relative_circle() {
