@@ -29,7 +29,7 @@ fn round(x: f64, decimals: i32) -> f64 {
 
 /// About `n` evenly spaced samples (always the first and the last), one line each:
 /// `t_s | target x y | uav0 x y heading_deg | ...`, positions to 0.01 m, headings 0.1 deg.
-fn downsample(trajectory: &[standoff::sim::Sample], n: usize) -> Vec<String> {
+fn downsample(trajectory: &standoff::sim::Trajectory, n: usize) -> Vec<String> {
     let len = trajectory.len();
     if len == 0 {
         return vec![];
@@ -41,7 +41,7 @@ fn downsample(trajectory: &[standoff::sim::Sample], n: usize) -> Vec<String> {
     }
     idx.into_iter()
         .map(|i| {
-            let s = &trajectory[i];
+            let s = trajectory.get(i).expect("an index below the length");
             let mut row = format!(
                 "t {:7.1} | target {:8.2} {:8.2}",
                 round(s.t_s, 1),

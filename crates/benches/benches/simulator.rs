@@ -7,6 +7,9 @@
 //! - `scenario_600/<law>`: [`standoff_sim::run`] of the 600-step benchmark scenario (sensor,
 //!   metrics, moving target, wind, every sample recorded), parsed once outside the loop;
 //!   throughput in UAV steps per second.
+//! - `tracking_fig14/particles_<n>`: [`standoff_sim::run`] of `scenarios/fig14-kouvola.toml`
+//!   (a road target on the Kouvola map tracked through the particle predictor, 300 steps,
+//!   a planning cycle every step, 50 candidates) with its 100 particles and with 10^4.
 
 // criterion_group!/criterion_main! generate undocumented items.
 #![allow(missing_docs)]
@@ -45,6 +48,25 @@ fn bench_simulator(c: &mut Criterion) {
         let scenario = standoff_sim::parse_scenario(&text, Path::new("bench.toml"))
             .expect("the bench scenario is valid");
         group.bench_function(key, |b| b.iter(|| standoff_sim::run(black_box(&scenario))));
+    }
+    group.finish();
+
+    let path = Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/fig14-kouvola.toml"
+    ));
+    let text = std::fs::read_to_string(path).expect("scenarios/fig14-kouvola.toml is readable");
+    let mut group = c.benchmark_group("tracking_fig14");
+    group.sample_size(20);
+    group.throughput(Throughput::Elements(300));
+    for particles in [100, 10_000] {
+        let text = text.replace("particles = 100\n", &format!("particles = {particles}\n"));
+        let scenario =
+            standoff_sim::parse_scenario(&text, path).expect("the fig14 scenario is valid");
+        assert_eq!(scenario.predictor().map(|p| p.particles), Some(particles));
+        group.bench_function(format!("particles_{particles}"), |b| {
+            b.iter(|| standoff_sim::run(black_box(&scenario)))
+        });
     }
     group.finish();
 }

@@ -119,7 +119,7 @@ pub struct Estimate {
     pub ess: f64,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 enum Kind {
     Free {
         motion: FreeSpaceMotion,
@@ -143,6 +143,11 @@ enum Kind {
 /// normalised weights, and per-particle motion state (velocity in free space; lane, base
 /// speed and last speed on roads).
 ///
+/// `clone_from` copies the particles into the buffers the destination already has (no
+/// allocation once they are large enough) and leaves its scratch buffers (used only
+/// inside [`Self::resample`]) as they are: the result is the same as a `clone`, the way to
+/// predict a copy ahead every cycle.
+///
 /// ```
 /// use glam::DVec2;
 /// use rand::SeedableRng;
@@ -162,7 +167,7 @@ enum Kind {
 /// assert!((est.mean - DVec2::new(105.0, 1.0)).length() < 3.0);
 /// # Ok::<(), standoff_predict::PredictError>(())
 /// ```
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct ParticlePredictor {
     kind: Kind,
     pos: Vec<DVec2>,
@@ -174,6 +179,109 @@ pub struct ParticlePredictor {
     /// Effective sample size of `weights`, when known from the pass that normalised them
     /// (`None`: compute it); reset by everything else that changes the weights.
     ess_cache: Option<f64>,
+}
+
+impl Clone for Kind {
+    fn clone(&self) -> Self {
+        match self {
+            Kind::Free {
+                motion,
+                vel,
+                scratch_vel,
+            } => Kind::Free {
+                motion: *motion,
+                vel: vel.clone(),
+                scratch_vel: scratch_vel.clone(),
+            },
+            Kind::Road {
+                network,
+                motion,
+                lanes,
+                base_speed,
+                speed,
+                scratch_lanes,
+                scratch_speed,
+            } => Kind::Road {
+                network: Arc::clone(network),
+                motion: *motion,
+                lanes: lanes.clone(),
+                base_speed: base_speed.clone(),
+                speed: speed.clone(),
+                scratch_lanes: scratch_lanes.clone(),
+                scratch_speed: scratch_speed.clone(),
+            },
+        }
+    }
+
+    /// The particle state into the buffers `self` has; its scratch buffers stay as they are.
+    fn clone_from(&mut self, source: &Self) {
+        match (self, source) {
+            (
+                Kind::Free { motion, vel, .. },
+                Kind::Free {
+                    motion: src_motion,
+                    vel: src_vel,
+                    ..
+                },
+            ) => {
+                *motion = *src_motion;
+                vel.clone_from(src_vel);
+            }
+            (
+                Kind::Road {
+                    network,
+                    motion,
+                    lanes,
+                    base_speed,
+                    speed,
+                    ..
+                },
+                Kind::Road {
+                    network: src_network,
+                    motion: src_motion,
+                    lanes: src_lanes,
+                    base_speed: src_base_speed,
+                    speed: src_speed,
+                    ..
+                },
+            ) => {
+                if !Arc::ptr_eq(network, src_network) {
+                    *network = Arc::clone(src_network);
+                }
+                *motion = *src_motion;
+                lanes.clone_from(src_lanes);
+                base_speed.clone_from(src_base_speed);
+                speed.clone_from(src_speed);
+            }
+            (this, source) => *this = source.clone(),
+        }
+    }
+}
+
+impl Clone for ParticlePredictor {
+    fn clone(&self) -> Self {
+        Self {
+            kind: self.kind.clone(),
+            pos: self.pos.clone(),
+            weights: self.weights.clone(),
+            prior: self.prior,
+            config: self.config,
+            scratch_idx: self.scratch_idx.clone(),
+            scratch_pos: self.scratch_pos.clone(),
+            ess_cache: self.ess_cache,
+        }
+    }
+
+    /// As `*self = source.clone()`, but into the buffers `self` already has, and without
+    /// copying the scratch buffers (their contents never matter outside a resample).
+    fn clone_from(&mut self, source: &Self) {
+        self.kind.clone_from(&source.kind);
+        self.pos.clone_from(&source.pos);
+        self.weights.clone_from(&source.weights);
+        self.prior = source.prior;
+        self.config = source.config;
+        self.ess_cache = source.ess_cache;
+    }
 }
 
 fn validate(prior: &TargetPrior, config: &PredictorConfig) -> Result<(), PredictError> {
@@ -815,6 +923,69 @@ mod tests {
             }
         }
         assert!(pf.effective_sample_size() < 10.0);
+    }
+
+    /// Positions, weights, road state and estimate after the same predict, update and
+    /// resample from `pf` with the same stream.
+    fn cycle(mut pf: ParticlePredictor, seed: u64) -> (Vec<DVec2>, Vec<f64>, Estimate) {
+        let mut rng = Pcg64::seed_from_u64(seed);
+        let sensor = SensorModel::new(40.0, 0.9, 2.0).unwrap();
+        pf.predict(2.0, &mut rng);
+        let z = pf.estimate().mean + DVec2::new(1.0, -1.0);
+        pf.update(&sensor, z, &Observation::Detection(z), &mut rng);
+        pf.resample(&mut rng);
+        pf.update(&sensor, z, &Observation::Miss, &mut rng);
+        let lanes: Vec<DVec2> = pf.road_positions().map_or_else(Vec::new, |l| {
+            l.iter()
+                .map(|p| pf.road_network().unwrap().point(p))
+                .collect()
+        });
+        let mut pos = pf.positions().to_vec();
+        pos.extend(lanes);
+        (pos, pf.weights().to_vec(), pf.estimate())
+    }
+
+    fn road(n: usize, seed: u64) -> ParticlePredictor {
+        let net = Arc::new(
+            RoadNetwork::from_toml_str(
+                "nodes = [{ id = 1, x_m = 0.0, y_m = 0.0 }, { id = 2, x_m = 100.0, y_m = 0.0 },
+                          { id = 3, x_m = 100.0, y_m = 200.0 }]
+                 edges = [{ from = 1, to = 2 }, { from = 2, to = 3 }]",
+            )
+            .unwrap(),
+        );
+        let motion = RoadMotion {
+            speed_min_m_s: 5.0,
+            speed_max_m_s: 10.0,
+            speed_noise_std_m_s: 0.5,
+            u_turn_probability: 0.05,
+        };
+        let config = PredictorConfig {
+            particle_count: n,
+            ..PredictorConfig::default()
+        };
+        let mut rng = Pcg64::seed_from_u64(seed);
+        ParticlePredictor::road(net, motion, &prior(), &config, &mut rng).unwrap()
+    }
+
+    #[test]
+    fn clone_from_behaves_as_clone() {
+        let (mut free_a, mut rng) = free(300, 9);
+        free_a.resample(&mut rng);
+        let road_a = road(300, 10);
+        // Into a smaller, a larger and a different-kind predictor.
+        for source in [&free_a, &road_a] {
+            for mut dest in [
+                free(20, 11).0,
+                free(1000, 12).0,
+                road(50, 13),
+                road(700, 14),
+            ] {
+                dest.clone_from(source);
+                assert_eq!(dest.len(), source.len());
+                assert_eq!(cycle(dest, 5), cycle(source.clone(), 5));
+            }
+        }
     }
 
     #[test]

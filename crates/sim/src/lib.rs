@@ -17,7 +17,7 @@
 //! | Particle tracking: where the UAV steers with a predictor | [`run`] (module docs of the loop), `docs/scenario-format.md` |
 //! | Metrics per UAV, as defined in `docs/scenario-format.md` | [`Metrics`] |
 //! | Summary and its JSON | [`Summary`], [`UavSummary`], [`summary_json`] |
-//! | Trajectory and its CSV | [`Sample`], [`UavSample`], [`TrackSample`], [`trajectory_csv`] |
+//! | Trajectory and its CSV | [`Trajectory`], [`Sample`], [`UavSample`], [`TrackSample`], [`trajectory_csv`] |
 //! | Plot data for the CLI's SVG | [`PlotData`], [`UavPath`], [`ObstacleOutline`] |
 //! | Atomic output files | [`write_outputs_atomic`] |
 //! | Resource limits | [`limits`] |
@@ -98,7 +98,7 @@ pub use scenario::{
     SimSettings, TargetSpec, UavConfig,
 };
 pub use summary::{Summary, UavSummary, summary_json};
-pub use trajectory::{Sample, TrackSample, UavSample, trajectory_csv};
+pub use trajectory::{Sample, SampleIter, TrackSample, Trajectory, UavSample, trajectory_csv};
 pub use validate::{load_scenario, parse_scenario};
 
 /// Everything a run produces.
@@ -108,7 +108,7 @@ pub struct RunResult {
     /// Summary with the metrics of every UAV.
     pub summary: Summary,
     /// The kept samples (every `sim.record_every_steps`-th and the last), in time order.
-    pub trajectory: Vec<Sample>,
+    pub trajectory: Trajectory,
     /// What the trajectory plot shows.
     pub plot: PlotData,
 }

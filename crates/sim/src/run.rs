@@ -43,7 +43,7 @@ use crate::scenario::{Flag, LawKind, Scenario, UavConfig};
 use crate::summary::{Summary, UavSummary};
 use crate::targets::build_target;
 use crate::tracking::{Steer, Tracker};
-use crate::trajectory::{Sample, TrackSample, UavSample};
+use crate::trajectory::{TrackSample, Trajectory, UavSample};
 
 /// The guidance law of a UAV.
 fn build_law(cfg: &UavConfig) -> Box<dyn GuidanceLaw> {
@@ -149,12 +149,12 @@ pub fn run(scenario: &Scenario) -> RunResult {
     }
     let every = sim.record_every_steps.max(1);
     let kept = sim.kept_samples();
-    let mut trajectory = Vec::with_capacity(usize::try_from(kept).unwrap_or(0));
+    // Both columns are allocated here, once: recording a sample allocates nothing.
+    let mut trajectory = Trajectory::with_capacity(usize::try_from(kept).unwrap_or(0), uavs.len());
     for k in 0..=sim.steps {
         let t_s = k as f64 * dt_s;
         let truth = target.state();
         let record = k % every == 0 || k == sim.steps;
-        let mut row = Vec::with_capacity(if record { uavs.len() } else { 0 });
         let plan_now = k % sim.planning_every_steps.max(1) == 0;
         for u in &mut uavs {
             let range_m = (u.state.pos - truth.pos).length();
@@ -207,7 +207,7 @@ pub fn run(scenario: &Scenario) -> RunResult {
             let in_fov = u.acc.sample(t_s, range_m, cmd.feasible);
             u.modes.record(cmd.mode);
             if record {
-                row.push(UavSample {
+                trajectory.push_uav(UavSample {
                     pos: u.state.pos,
                     heading_rad: u.state.heading_rad,
                     speed_m_s: u.state.speed_m_s,
@@ -237,12 +237,7 @@ pub fn run(scenario: &Scenario) -> RunResult {
             }
         }
         if record {
-            trajectory.push(Sample {
-                t_s,
-                target_pos: truth.pos,
-                target_vel: truth.vel,
-                uavs: row,
-            });
+            trajectory.push_sample(t_s, truth.pos, truth.vel);
         }
         if k < sim.steps {
             target.advance(dt_s, &mut target_rng);
@@ -355,7 +350,7 @@ fn finish(
     scenario: &Scenario,
     mut warnings: Vec<String>,
     uavs: &[UavRun<'_>],
-    trajectory: Vec<Sample>,
+    trajectory: Trajectory,
 ) -> RunResult {
     warnings.extend(
         uavs.iter()
@@ -399,18 +394,15 @@ fn finish(
             .map(|(i, u)| UavPath {
                 name: u.cfg.name.clone(),
                 law: u.cfg.law.key().to_owned(),
-                points: trajectory
-                    .iter()
-                    .filter_map(|s| s.uavs.get(i).map(|x| x.pos))
-                    .collect(),
+                points: trajectory.uav(i).map(|x| x.pos).collect(),
                 standoff_circle: standoff_geometry::Circle::new(
                     target_end,
                     u.cfg.standoff_radius_m,
                 ),
                 fov_radius_m: u.cfg.fov_radius_m,
                 estimate_points: trajectory
-                    .iter()
-                    .filter_map(|s| s.uavs.get(i).and_then(|x| x.track).map(|t| t.estimate_pos))
+                    .uav(i)
+                    .filter_map(|x| x.track.map(|t| t.estimate_pos))
                     .collect(),
             })
             .collect(),

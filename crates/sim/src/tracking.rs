@@ -59,6 +59,10 @@ pub(crate) struct Tracker {
     horizon_s: f64,
     estimate: Estimate,
     destination: Option<Destination>,
+    /// The particles predicted to the end of the planning cycle, kept between cycles so
+    /// that each cycle copies the particles into its buffers instead of allocating new ones
+    /// (`None` before the first plan).
+    ahead: Option<ParticlePredictor>,
 }
 
 impl Tracker {
@@ -121,6 +125,7 @@ impl Tracker {
             horizon_s: sim.planning_every_steps as f64 * sim.dt_s,
             estimate,
             destination: None,
+            ahead: None,
         })
     }
 
@@ -165,10 +170,19 @@ impl Tracker {
         ) else {
             return;
         };
-        let mut ahead = self.pf.clone();
+        // From the second cycle on, `clone_from` copies the particle state into the buffers
+        // of the last cycle (not the scratch buffers): the particles of a fresh clone, without
+        // allocating.
+        let ahead = match &mut self.ahead {
+            Some(ahead) => {
+                ahead.clone_from(&self.pf);
+                ahead
+            }
+            None => self.ahead.insert(self.pf.clone()),
+        };
         ahead.predict(self.horizon_s, rng);
         if let Some(d) = self.planner.plan(
-            &ahead,
+            ahead,
             &region,
             self.candidates,
             self.sensor.fov_radius_m,

@@ -58,10 +58,10 @@ pub struct UavSample {
     pub mode: GuidanceMode,
 }
 
-/// One sample of a run: the time, the target and every UAV.
-#[derive(Debug, Clone, PartialEq)]
+/// One sample of a run: the time, the target and every UAV (a view into a [`Trajectory`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
-pub struct Sample {
+pub struct Sample<'a> {
     /// Time `t = k * dt_s` (s).
     pub t_s: f64,
     /// True target position (m).
@@ -69,7 +69,151 @@ pub struct Sample {
     /// True target velocity (m/s).
     pub target_vel: DVec2,
     /// The UAVs, in scenario order.
-    pub uavs: Vec<UavSample>,
+    pub uavs: &'a [UavSample],
+}
+
+/// The time and the target of one kept sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Head {
+    t_s: f64,
+    target_pos: DVec2,
+    target_vel: DVec2,
+}
+
+/// The kept samples of a run, in time order.
+///
+/// Stored in two columns allocated once for the whole run: the time and target of each
+/// sample, and the UAV samples of all samples one after the other (sample-major, every
+/// sample holding the same number of UAVs). [`Trajectory::get`], [`Trajectory::iter`] and
+/// friends give [`Sample`] views; [`Trajectory::uav`] gives one UAV's samples.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Trajectory {
+    heads: Vec<Head>,
+    uavs: Vec<UavSample>,
+    uav_count: usize,
+}
+
+impl Trajectory {
+    /// An empty trajectory with room for `samples` samples of `uav_count` UAVs each.
+    pub(crate) fn with_capacity(samples: usize, uav_count: usize) -> Self {
+        Self {
+            heads: Vec::with_capacity(samples),
+            uavs: Vec::with_capacity(samples.saturating_mul(uav_count)),
+            uav_count,
+        }
+    }
+
+    /// Appends the next UAV of the sample being recorded (UAVs in scenario order, then
+    /// [`Self::push_sample`] closes the sample).
+    pub(crate) fn push_uav(&mut self, uav: UavSample) {
+        self.uavs.push(uav);
+    }
+
+    /// Closes the sample being recorded, whose UAVs were appended by [`Self::push_uav`].
+    pub(crate) fn push_sample(&mut self, t_s: f64, target_pos: DVec2, target_vel: DVec2) {
+        self.heads.push(Head {
+            t_s,
+            target_pos,
+            target_vel,
+        });
+        debug_assert_eq!(self.uavs.len(), self.heads.len() * self.uav_count);
+    }
+
+    /// Number of kept samples.
+    pub fn len(&self) -> usize {
+        self.heads.len()
+    }
+
+    /// No sample kept (a run always keeps at least its first and last sample).
+    pub fn is_empty(&self) -> bool {
+        self.heads.is_empty()
+    }
+
+    /// Number of UAVs in every sample.
+    pub fn uav_count(&self) -> usize {
+        self.uav_count
+    }
+
+    /// Sample `i` (`None` past the end).
+    pub fn get(&self, i: usize) -> Option<Sample<'_>> {
+        let h = self.heads.get(i)?;
+        let n = self.uav_count;
+        Some(Sample {
+            t_s: h.t_s,
+            target_pos: h.target_pos,
+            target_vel: h.target_vel,
+            uavs: &self.uavs[i * n..(i + 1) * n],
+        })
+    }
+
+    /// The first sample.
+    pub fn first(&self) -> Option<Sample<'_>> {
+        self.get(0)
+    }
+
+    /// The last sample.
+    pub fn last(&self) -> Option<Sample<'_>> {
+        self.len().checked_sub(1).and_then(|i| self.get(i))
+    }
+
+    /// The samples in time order.
+    pub fn iter(&self) -> SampleIter<'_> {
+        SampleIter {
+            trajectory: self,
+            range: 0..self.len(),
+        }
+    }
+
+    /// UAV `i`'s samples in time order (empty if there is no UAV `i`).
+    pub fn uav(&self, i: usize) -> impl ExactSizeIterator<Item = &UavSample> + '_ {
+        let (n, len) = (
+            self.uav_count,
+            if i < self.uav_count { self.len() } else { 0 },
+        );
+        (0..len).map(move |k| &self.uavs[k * n + i])
+    }
+}
+
+/// Iterator over the samples of a [`Trajectory`], from [`Trajectory::iter`].
+#[derive(Debug, Clone)]
+pub struct SampleIter<'a> {
+    trajectory: &'a Trajectory,
+    range: std::ops::Range<usize>,
+}
+
+impl<'a> Iterator for SampleIter<'a> {
+    type Item = Sample<'a>;
+
+    fn next(&mut self) -> Option<Sample<'a>> {
+        self.range.next().and_then(|i| self.trajectory.get(i))
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        self.range.size_hint()
+    }
+
+    fn nth(&mut self, n: usize) -> Option<Sample<'a>> {
+        self.range.nth(n).and_then(|i| self.trajectory.get(i))
+    }
+}
+
+impl DoubleEndedIterator for SampleIter<'_> {
+    fn next_back(&mut self) -> Option<Self::Item> {
+        self.range.next_back().and_then(|i| self.trajectory.get(i))
+    }
+}
+
+impl ExactSizeIterator for SampleIter<'_> {}
+
+impl std::iter::FusedIterator for SampleIter<'_> {}
+
+impl<'a> IntoIterator for &'a Trajectory {
+    type Item = Sample<'a>;
+    type IntoIter = SampleIter<'a>;
+
+    fn into_iter(self) -> SampleIter<'a> {
+        self.iter()
+    }
 }
 
 /// Fixed-point rendering with 6 decimals; an empty field for a non-finite value; values that
@@ -216,5 +360,52 @@ mod tests {
         s.push('|');
         num(&mut s, -1e-9);
         assert_eq!(s, "0.000000||0.333333|0.000000");
+    }
+
+    fn uav_at(x: f64) -> UavSample {
+        UavSample {
+            pos: DVec2::new(x, -x),
+            heading_rad: 0.0,
+            speed_m_s: 14.0,
+            range_m: x,
+            in_fov: false,
+            detected: false,
+            cmd_heading_rad: 0.0,
+            cmd_speed_m_s: 14.0,
+            feasible: true,
+            reference_pos: DVec2::ZERO,
+            track: None,
+            avoiding: false,
+            mode: GuidanceMode::Nominal,
+        }
+    }
+
+    #[test]
+    fn samples_are_views_into_the_columns() {
+        let mut t = Trajectory::with_capacity(3, 2);
+        for k in 0..3 {
+            let k = f64::from(k);
+            t.push_uav(uav_at(10.0 * k));
+            t.push_uav(uav_at(10.0 * k + 1.0));
+            t.push_sample(k, DVec2::splat(k), DVec2::X);
+        }
+        assert_eq!((t.len(), t.uav_count(), t.is_empty()), (3, 2, false));
+        let s = t.get(1).unwrap();
+        assert_eq!(
+            (s.t_s, s.target_pos, s.target_vel),
+            (1.0, DVec2::ONE, DVec2::X)
+        );
+        assert_eq!(s.uavs, &[uav_at(10.0), uav_at(11.0)]);
+        assert_eq!(t.first().unwrap().uavs[1], uav_at(1.0));
+        assert_eq!(t.last().unwrap().t_s, 2.0);
+        assert!(t.get(3).is_none());
+        let times: Vec<f64> = t.iter().rev().map(|s| s.t_s).collect();
+        assert_eq!(times, [2.0, 1.0, 0.0]);
+        assert_eq!(t.iter().len(), 3);
+        assert_eq!((&t).into_iter().nth(2), t.get(2));
+        let second: Vec<f64> = t.uav(1).map(|u| u.range_m).collect();
+        assert_eq!(second, [1.0, 11.0, 21.0]);
+        assert_eq!(t.uav(2).len(), 0);
+        assert!(Trajectory::default().last().is_none());
     }
 }

@@ -274,22 +274,26 @@ fn check(seed: u64, f: &Features) {
     assert_eq!(result.trajectory.len() as u64, scenario.sim().steps + 1);
     for (i, uav) in scenario.uavs().iter().enumerate() {
         let lim = &uav.limits;
-        for pair in result.trajectory.windows(2) {
-            let (a, b) = (&pair[0].uavs[i], &pair[1].uavs[i]);
+        for pair in result
+            .trajectory
+            .iter()
+            .zip(result.trajectory.iter().skip(1))
+        {
+            let (a, b) = (&pair.0.uavs[i], &pair.1.uavs[i]);
             assert!(
                 b.speed_m_s >= lim.speed_min_m_s - 1e-9 && b.speed_m_s <= lim.speed_max_m_s + 1e-9,
                 "uav {i} speed {} outside [{}, {}] at t = {}\n{text}",
                 b.speed_m_s,
                 lim.speed_min_m_s,
                 lim.speed_max_m_s,
-                pair[1].t_s
+                pair.1.t_s
             );
             let turn = wrap_angle(b.heading_rad - a.heading_rad).abs();
             let max = lim.turn_rate_limit_rad_s(b.speed_m_s) * dt_s;
             assert!(
                 turn <= max * (1.0 + 1e-9) + 1e-12,
                 "uav {i} turned {turn} rad in one step, limit {max} at t = {}\n{text}",
-                pair[1].t_s
+                pair.1.t_s
             );
         }
     }

@@ -163,8 +163,9 @@ fn the_orbit_through_an_obstacle_is_left_and_rejoined() {
     // Lap after lap the UAV leaves the orbit for the detour and comes back to it.
     let switches = r
         .trajectory
-        .windows(2)
-        .filter(|w| !w[0].uavs[0].avoiding && w[1].uavs[0].avoiding)
+        .iter()
+        .zip(r.trajectory.iter().skip(1))
+        .filter(|(a, b)| !a.uavs[0].avoiding && b.uavs[0].avoiding)
         .count();
     assert!(switches >= 3, "{switches} detours");
     let near_orbit = r
@@ -258,9 +259,6 @@ radius_m = 20.0
     // close enough to keep the target in its (wide) field of view.
     assert!(m.min_obstacle_clearance_m.unwrap() >= 0.0, "{m:?}");
     assert!(m.fov_fraction.unwrap() > 0.5, "{m:?}");
-    let late = &r.trajectory[r.trajectory.len() / 2..];
-    assert!(
-        late.iter().all(|s| s.uavs[0].range_m < 150.0),
-        "target lost"
-    );
+    let mut late = r.trajectory.iter().skip(r.trajectory.len() / 2);
+    assert!(late.all(|s| s.uavs[0].range_m < 150.0), "target lost");
 }
