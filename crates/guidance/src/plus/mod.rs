@@ -226,11 +226,8 @@ pub enum InfeasibleOrbit {
 
 impl InfeasibleOrbit {
     /// Every choice, default first.
-    pub const ALL: [InfeasibleOrbit; 3] = [
-        Self::RecedingHorizon,
-        Self::TurnLimited,
-        Self::AdaptRadius,
-    ];
+    pub const ALL: [InfeasibleOrbit; 3] =
+        [Self::RecedingHorizon, Self::TurnLimited, Self::AdaptRadius];
 
     /// The scenario-file key: `receding-horizon`, `turn-limited`, `adapt-radius`.
     ///
