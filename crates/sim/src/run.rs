@@ -52,7 +52,9 @@ fn build_law(cfg: &UavConfig) -> Box<dyn GuidanceLaw> {
         LawKind::Lvfg => Box::new(Lvfg::new(r, dir)),
         LawKind::Tvfg => Box::new(Tvfg::new(r, dir)),
         LawKind::TLvfg => Box::new(TPlusLvfg::new(r, dir)),
-        LawKind::TLvfgPlus => Box::new(standoff_guidance::TlvfgPlus::new(r, dir)),
+        LawKind::TLvfgPlus => Box::new(
+            standoff_guidance::TlvfgPlus::new(r, dir).with_infeasible_orbit(cfg.infeasible_orbit),
+        ),
     }
 }
 

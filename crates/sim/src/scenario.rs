@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use glam::DVec2;
 use serde::Serialize;
-use standoff_guidance::{OrbitDirection, UavLimits, UavState};
+use standoff_guidance::{InfeasibleOrbit, OrbitDirection, UavLimits, UavState};
 use standoff_targets::{RoadMotion, RoadNetwork};
 
 /// Which guidance law a UAV flies.
@@ -118,6 +118,9 @@ pub struct UavConfig {
     pub law: LawKind,
     /// Orbit direction about the target.
     pub direction: OrbitDirection,
+    /// What `tlvfg-plus` flies when the requested circle cannot be flown (key
+    /// `infeasible_orbit`; the default for every other law, which ignores it).
+    pub infeasible_orbit: InfeasibleOrbit,
     /// State at t = 0 (heading in rad, speed in m/s).
     pub start: UavState,
     /// Speed and turn limits.

@@ -1,6 +1,6 @@
 //! Validation of `[[uavs]]`: limits, heading, sensor, and the doubtful-input warnings.
 
-use standoff_guidance::{OrbitDirection, UavLimits, UavState, orbit_feasible};
+use standoff_guidance::{InfeasibleOrbit, OrbitDirection, UavLimits, UavState, orbit_feasible};
 
 use super::{Checker, Rule, show};
 use crate::file::UavFile;
@@ -99,6 +99,29 @@ impl Checker<'_> {
                     format!("unknown direction {other:?}, expected \"ccw\" or \"cw\""),
                 );
                 None
+            }
+        };
+        let orbit_key = p.key("infeasible_orbit");
+        let infeasible_orbit = match u.infeasible_orbit.as_deref() {
+            None => Some(InfeasibleOrbit::default()),
+            Some(key) if law.is_some_and(|l| l != LawKind::TLvfgPlus) => {
+                self.problem(
+                    &orbit_key,
+                    format!(
+                        "{key:?} is for law \"tlvfg-plus\" only; remove the key or change the law"
+                    ),
+                );
+                None
+            }
+            Some(key) => {
+                let choice = InfeasibleOrbit::from_key(key);
+                if choice.is_none() {
+                    self.problem(
+                        &orbit_key,
+                        format!("unknown choice {key:?}, expected \"receding-horizon\", \"turn-limited\" or \"adapt-radius\""),
+                    );
+                }
+                choice
             }
         };
         let pos_key = p.key("position_m");
@@ -243,6 +266,7 @@ impl Checker<'_> {
             name,
             law: law?,
             direction: direction?,
+            infeasible_orbit: infeasible_orbit?,
             start: UavState {
                 pos: pos?,
                 heading_rad: standoff_geometry::wrap_angle(heading?),

@@ -262,3 +262,29 @@ radius_m = 20.0
     let mut late = r.trajectory.iter().skip(r.trajectory.len() / 2);
     assert!(late.all(|s| s.uavs[0].range_m < 150.0), "target lost");
 }
+
+/// `infeasible_orbit` selects what tlvfg-plus flies about the fig13 5 m/s target: the
+/// receding-horizon plan (P15, default) holds it within 3 m of 30 m, the plain (P14)
+/// pattern and the (P9) circle do not.
+#[test]
+fn infeasible_orbit_key_selects_the_pattern() {
+    let file = std::fs::read_to_string("../../scenarios/plus-fig13-target05-wind00.toml").unwrap();
+    let rms = |choice: &str| {
+        let text = file.replacen(
+            "law = \"tlvfg-plus\"",
+            &format!("law = \"tlvfg-plus\"\ninfeasible_orbit = \"{choice}\""),
+            1,
+        );
+        let s = standoff_sim::parse_scenario(&text, Path::new("plus.toml")).unwrap();
+        rms(&standoff_sim::run(&s), "plus")
+    };
+    let (planned, pattern, circle) = (
+        rms("receding-horizon"),
+        rms("turn-limited"),
+        rms("adapt-radius"),
+    );
+    assert!(
+        planned <= 3.0 && planned < pattern && pattern < circle,
+        "{planned} {pattern} {circle}"
+    );
+}

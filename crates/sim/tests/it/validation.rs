@@ -418,3 +418,33 @@ fn obstacle_messages() {
         ]
     );
 }
+
+#[test]
+fn infeasible_orbit_choice_is_checked_and_for_tlvfg_plus_only() {
+    let plus = edit("law = \"tlvfg\"", "law = \"tlvfg-plus\"");
+    let with = |v: &str| {
+        plus.replacen(
+            "standoff_radius_m = 30.0",
+            &format!("standoff_radius_m = 30.0\ninfeasible_orbit = \"{v}\""),
+            1,
+        )
+    };
+    for choice in ["receding-horizon", "turn-limited", "adapt-radius"] {
+        let s = standoff_sim::parse_scenario(&with(choice), Path::new("ok.toml")).unwrap();
+        assert_eq!(s.uavs()[0].infeasible_orbit.key(), choice);
+    }
+    let e = errors(&with("spiral"));
+    assert_eq!(e.len(), 1);
+    assert!(
+        e[0].starts_with("scenarios/bad.toml: uavs[0].infeasible_orbit: unknown choice \"spiral\", expected \"receding-horizon\""),
+        "{e:?}"
+    );
+    let e = errors(&edit(
+        "standoff_radius_m = 30.0",
+        "standoff_radius_m = 30.0\ninfeasible_orbit = \"turn-limited\"",
+    ));
+    assert!(
+        e[0].starts_with("scenarios/bad.toml: uavs[0].infeasible_orbit: \"turn-limited\" is for law \"tlvfg-plus\" only"),
+        "{e:?}"
+    );
+}
