@@ -19,13 +19,15 @@
 //!   the field of view within `gate_sigmas * sigma` of the measurement, the cloud is
 //!   inconsistent with it: all particles are redrawn around the measurement
 //!   ([`Reinitialisation::AroundMeasurement`]): positions `z + N(0, sigma^2 I)` (snapped to
-//!   the road for road particles), road speeds uniform between the limits, free-space
+//!   the road for road particles), road speeds uniform between the limits and either lane
+//!   direction with probability 1/2 (the failed cloud's direction is not kept), free-space
 //!   velocities the old cloud's mean velocity plus the prior's velocity noise; equal weights.
 //!   Otherwise the likelihood is applied relative to the best particle's, so the weights
 //!   cannot underflow to zero together.
 //! - **Miss with the whole cloud in view** (possible only for `P_d = 1`). All particles are
 //!   redrawn around the current estimate with standard deviation `spread + fov_radius` per
-//!   axis, so most land outside the field of view, and the miss is applied again
+//!   axis (velocities as above), so most land outside the field of view, and the miss is
+//!   applied again
 //!   ([`Reinitialisation::Widened`]). If that still leaves no weight (every redrawn particle
 //!   fell in view), the redrawn particles keep equal weights
 //!   ([`Reinitialisation::UniformWeights`]).
@@ -546,6 +548,21 @@ impl ParticlePredictor {
         }
     }
 
+    /// The velocity a re-initialisation redraws with, given the failed cloud's mean
+    /// velocity: in free space that mean (its speed matters; the prior's velocity noise
+    /// spreads it), on roads none, so each particle takes either lane direction with
+    /// probability 1/2. A re-initialisation means the cloud's hypothesis failed, and on a
+    /// road its direction is what fails after an unseen U-turn or an acute branch: redrawn
+    /// along it, every particle drives away from the target, the next detection is
+    /// outside the gate again, and the filter stays locked on the wrong direction
+    /// (docs/results.md, Figure 14, Kouvola seed 17).
+    fn reinitialisation_vel(&self, cloud_vel: DVec2) -> DVec2 {
+        match self.kind {
+            Kind::Free { .. } => cloud_vel,
+            Kind::Road { .. } => DVec2::ZERO,
+        }
+    }
+
     fn update_detection(
         &mut self,
         sensor: &SensorModel,
@@ -565,13 +582,13 @@ impl ParticlePredictor {
             }
         }
         if !z.is_finite() || best.is_nan() || best > gate2 {
-            let mean_vel = self.estimate().mean_vel;
+            let vel = self.reinitialisation_vel(self.estimate().mean_vel);
             let center = if z.is_finite() {
                 z
             } else {
                 self.estimate().mean
             };
-            self.redraw(center, sigma, mean_vel, rng);
+            self.redraw(center, sigma, vel, rng);
             return Some(Reinitialisation::AroundMeasurement);
         }
         let inv_two_var = 0.5 / (sigma * sigma);
@@ -642,7 +659,8 @@ impl ParticlePredictor {
         }
         let before = self.estimate();
         let std = before.spread_m + sensor.fov_radius_m;
-        self.redraw(before.mean, std, before.mean_vel, rng);
+        let vel = self.reinitialisation_vel(before.mean_vel);
+        self.redraw(before.mean, std, vel, rng);
         let total = self.weight_after_miss(sensor, uav_pos);
         if usable(total) {
             self.apply_miss_normalised(sensor, uav_pos, total);
@@ -966,6 +984,36 @@ mod tests {
         };
         let mut rng = Pcg64::seed_from_u64(seed);
         ParticlePredictor::road(net, motion, &prior(), &config, &mut rng).unwrap()
+    }
+
+    #[test]
+    fn road_reinitialisation_drives_both_ways() {
+        // The prior drives east along the first edge; a detection 90 m ahead, outside the
+        // gate of every particle, redraws the cloud there. The failed cloud's direction is
+        // not kept: about half the particles drive each way.
+        let mut pf = road(1000, 21);
+        let net = pf.road_network().unwrap().clone();
+        let east = |pf: &ParticlePredictor| {
+            let lanes = pf.road_positions().unwrap();
+            lanes.iter().filter(|l| net.direction(l).x > 0.0).count() as f64 / lanes.len() as f64
+        };
+        assert!(east(&pf) > 0.99, "the prior drives east");
+        let mut rng = Pcg64::seed_from_u64(22);
+        let sensor = SensorModel::new(30.0, 1.0, 2.0).unwrap();
+        let z = DVec2::new(90.0, 0.0);
+        let report = pf.update(
+            &sensor,
+            DVec2::new(90.0, 10.0),
+            &Observation::Detection(z),
+            &mut rng,
+        );
+        assert_eq!(
+            report.reinitialised,
+            Some(Reinitialisation::AroundMeasurement)
+        );
+        assert!((pf.estimate().mean - z).length() < 2.0);
+        let share = east(&pf);
+        assert!((0.45..=0.55).contains(&share), "east share {share}");
     }
 
     #[test]
