@@ -854,21 +854,22 @@ mod tests {
         assert_abs_diff_eq!(pf.weights().iter().sum::<f64>(), 1.0, epsilon = 1e-9);
     }
 
-    #[test]
-    fn far_detection_reinitialises_at_the_measurement() {
-        let (mut pf, mut rng) = free(1000, 3);
-        let sensor = SensorModel::new(100.0, 1.0, 2.0).unwrap();
-        let z = DVec2::new(500.0, 500.0);
-        let report = pf.update(
-            &sensor,
-            DVec2::new(480.0, 480.0),
-            &Observation::Detection(z),
-            &mut rng,
-        );
+    /// Updates `pf` with a detection `z` (view radius `fov_m`, P_d = 1, 2 m noise) seen
+    /// from `uav`, and asserts it re-initialised the cloud around the measurement.
+    fn detect_far(pf: &mut ParticlePredictor, fov_m: f64, uav: DVec2, z: DVec2, rng: &mut Pcg64) {
+        let sensor = SensorModel::new(fov_m, 1.0, 2.0).unwrap();
+        let report = pf.update(&sensor, uav, &Observation::Detection(z), rng);
         assert_eq!(
             report.reinitialised,
             Some(Reinitialisation::AroundMeasurement)
         );
+    }
+
+    #[test]
+    fn far_detection_reinitialises_at_the_measurement() {
+        let (mut pf, mut rng) = free(1000, 3);
+        let z = DVec2::new(500.0, 500.0);
+        detect_far(&mut pf, 100.0, DVec2::new(480.0, 480.0), z, &mut rng);
         let est = pf.estimate();
         assert!((est.mean - z).length() < 1.0);
         assert_abs_diff_eq!(est.ess, 1000.0, epsilon = 1e-6);
@@ -999,18 +1000,8 @@ mod tests {
         };
         assert!(east(&pf) > 0.99, "the prior drives east");
         let mut rng = Pcg64::seed_from_u64(22);
-        let sensor = SensorModel::new(30.0, 1.0, 2.0).unwrap();
         let z = DVec2::new(90.0, 0.0);
-        let report = pf.update(
-            &sensor,
-            DVec2::new(90.0, 10.0),
-            &Observation::Detection(z),
-            &mut rng,
-        );
-        assert_eq!(
-            report.reinitialised,
-            Some(Reinitialisation::AroundMeasurement)
-        );
+        detect_far(&mut pf, 30.0, DVec2::new(90.0, 10.0), z, &mut rng);
         assert!((pf.estimate().mean - z).length() < 2.0);
         let share = east(&pf);
         assert!((0.45..=0.55).contains(&share), "east share {share}");

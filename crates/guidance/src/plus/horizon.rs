@@ -12,6 +12,7 @@
 use glam::DVec2;
 use standoff_geometry::{heading_vec, wrap_angle};
 
+use super::orbit::speed_band;
 use crate::UavLimits;
 
 /// Longest horizon [`refine`] plans over (samples); longer plans are cut to it.
@@ -29,7 +30,7 @@ pub const MAX_HORIZON: usize = 24;
 /// assert_eq!(full_turn_steps(&limits, 0.1), 24); // capped
 /// ```
 pub fn full_turn_steps(limits: &UavLimits, dt_s: f64) -> usize {
-    let turn = limits.turn_rate_limit_rad_s(limits.clamp_speed(0.0)) * dt_s;
+    let turn = limits.turn_rate_limit_rad_s(speed_band(limits).0) * dt_s;
     let steps = (std::f64::consts::TAU / turn).ceil();
     if steps.is_finite() && steps >= 2.0 {
         (steps as usize).min(MAX_HORIZON)
@@ -328,8 +329,7 @@ fn bounds(model: &HorizonModel, moves: &[Move], c: usize) -> (f64, f64, f64) {
         let b = model.turn_bound_rad(moves[c].speed_m_s);
         (moves[c].turn_rad, -b, b)
     } else {
-        let hi = model.limits.clamp_speed(f64::MAX);
-        let lo = model.limits.clamp_speed(0.0).min(hi);
+        let (lo, hi) = speed_band(&model.limits);
         (moves[c - h].speed_m_s, lo, hi)
     }
 }

@@ -457,13 +457,13 @@ impl GuidanceLaw for TlvfgPlus {
             GuidanceMode::RadiusAdapted { .. }
                 if self.infeasible == InfeasibleOrbit::TurnLimited =>
             {
-                self.turn_limited_command(input, &plan)
+                p14(input)
             }
             GuidanceMode::Nominal | GuidanceMode::RadiusAdapted { .. } => {
                 self.orbit_command(input, &plan)
             }
             // `plan_orbit` never returns it; flown like its source, the adapted plan.
-            GuidanceMode::TurnLimited { .. } => self.turn_limited_command(input, &plan),
+            GuidanceMode::TurnLimited { .. } => p14(input),
             // The inexact hold below `v_min` (P10): refined from the hold and from (P14).
             GuidanceMode::StationKeeping if receding => {
                 self.receding_command(input, &[&hold, &p14])
