@@ -21,12 +21,14 @@ pub struct SweepArgs {
     /// Scenario file (TOML) with a [sweep] table: `seeds = N` (or a list of seeds) and,
     /// per swept key, its values by dotted path, e.g. `"uavs[0].speed_m_s" = [12.0, 14.0]`.
     pub scenario: PathBuf,
-    /// Write runs.csv (one row per run: swept values, seed, every metric in SI units),
+    /// Write runs.csv (one row per run: swept values, seed, flags as 0/1, every metric in SI
+    /// units),
     /// stats.csv (mean, std, 95 % interval per grid point and metric; only for a whole
     /// sweep) and sweep.json (the manifest) into DIR, atomically.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
-    /// Run only shard K of N disjoint slices of the runs (K from 0). `--shard N` takes K
+    /// Run only shard K of N (K from 0): every N-th run from run K, so slow and fast grid
+    /// points spread over all shards. `--shard N` takes K
     /// from SLURM_ARRAY_TASK_ID (minus SLURM_ARRAY_TASK_MIN when set) or
     /// JOB_COMPLETION_INDEX. Join the shards' folders with `standoff sweep-merge`.
     #[arg(long, value_name = "K/N")]
@@ -60,17 +62,16 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
     if warnings.len() > 10 {
         eprint_line(&format!("warning: ... and {} more", warnings.len() - 10));
     }
-    let runs = shard.runs(plan.total_runs());
-    if runs.end - runs.start > MAX_RUNS_PER_SHARD {
+    let runs = shard.run_count(plan.total_runs());
+    if runs > MAX_RUNS_PER_SHARD {
         let shards = plan.total_runs().div_ceil(MAX_RUNS_PER_SHARD);
         return Err(CliError::BadInput(format!(
-            "{}: {} runs in one process are more than the limit of {MAX_RUNS_PER_SHARD} \
+            "{}: {runs} runs in one process are more than the limit of {MAX_RUNS_PER_SHARD} \
              (their rows are kept in memory): split the sweep with --shard K/N, N >= {shards}",
             args.scenario.display(),
-            runs.end - runs.start
         )));
     }
-    let bar = progress_bar(runs.end - runs.start);
+    let bar = progress_bar(runs);
     let results = run_sweep(&plan, shard, &|| bar.inc(1));
     bar.finish_and_clear();
     let written = write_results(&args.out, &results)?;

@@ -81,7 +81,10 @@ fn sweep_writes_runs_and_stats_in_a_fixed_order_whatever_the_threads() {
     let runs = String::from_utf8(read(&one, "runs.csv")).unwrap();
     let lines: Vec<&str> = runs.lines().collect();
     assert_eq!(lines.len(), 13);
-    assert!(lines[0].starts_with("run,point,uavs[0].law,wind.speed_m_s,seed,asb_m,"));
+    assert!(lines[0].starts_with(
+        "run,point,uavs[0].law,wind.speed_m_s,seed,standoff_radius_below_turn_radius,\
+         wind_at_or_above_airspeed,orbit_infeasible,asb_m,"
+    ));
     assert!(lines[1].starts_with("0,0,lvfg,0.0,0,"), "{}", lines[1]);
     assert!(lines[12].starts_with("11,3,tlvfg,4.0,2,"), "{}", lines[12]);
     let stats = String::from_utf8(read(&one, "stats.csv")).unwrap();
@@ -214,7 +217,7 @@ fn bad_input_exits_2_with_one_message_and_writes_nothing() {
     assert_eq!(code(&r), Some(0), "{}", stderr(&r));
     for (dirs, expected) in [
         (vec![arg(dir.path())], "sweep.json: cannot read"),
-        (vec![arg(&s0)], "runs 6 to 11 are missing"),
+        (vec![arg(&s0)], "run 1 is missing"),
     ] {
         let mut args = vec!["sweep-merge"];
         args.extend(dirs.iter().map(String::as_str));

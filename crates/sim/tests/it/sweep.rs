@@ -75,7 +75,12 @@ fn grid_is_every_combination_in_key_order_times_seeds() {
     let csv = run_sweep(&p, Shard::WHOLE, &|| {}).runs_csv();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), 25);
-    assert!(lines[0].starts_with("run,point,uavs[0].speed_m_s,wind.speed_m_s,seed,a.asb_m,"));
+    assert!(lines[0].starts_with(
+        "run,point,uavs[0].speed_m_s,wind.speed_m_s,seed,\
+         a.standoff_radius_below_turn_radius,a.wind_at_or_above_airspeed,a.orbit_infeasible,\
+         b.standoff_radius_below_turn_radius,b.wind_at_or_above_airspeed,b.orbit_infeasible,\
+         a.asb_m,"
+    ));
     assert!(lines[0].contains(",b.standoff_rms_m"));
     // First key slowest, then the seeds fastest.
     assert!(lines[1].starts_with("0,0,12.0,0.0,100,"), "{}", lines[1]);
@@ -114,6 +119,51 @@ fn seeds_change_the_results_and_the_swept_value_is_flown() {
         .position(|h| *h == "b.standoff_rms_m")
         .unwrap();
     assert_eq!(rows[7][col], rms);
+}
+
+#[test]
+fn flag_columns_show_which_runs_raised_a_flag() {
+    // Wind 20 m/s is above the 14 m/s airspeed: wind_at_or_above_airspeed for both UAVs.
+    let text = SWEEP
+        .replace("seeds = 4", "seeds = 1")
+        .replace("[12.0, 14.0]", "[14.0]")
+        .replace("[0.0, 2.0, 5.0]", "[0.0, 20.0]");
+    let r = run_sweep(&plan(&text).unwrap(), Shard::WHOLE, &|| {});
+    let csv = r.runs_csv();
+    let lines: Vec<&str> = csv.lines().collect();
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let cell = |row: usize, name: &str| lines[row].split(',').nth(col(name)).unwrap();
+    for uav in ["a", "b"] {
+        let wind = format!("{uav}.wind_at_or_above_airspeed");
+        assert_eq!((cell(1, &wind), cell(2, &wind)), ("0", "1"), "{csv}");
+    }
+    // stats.csv gives the share of runs that raised it.
+    let stats = r.stats_csv().unwrap();
+    assert!(
+        stats.contains("\n1,14.0,20.0,a.wind_at_or_above_airspeed,1,1,,,\n"),
+        "{stats}"
+    );
+}
+
+#[test]
+fn interleaved_shards_spread_every_point() {
+    let p = plan(SWEEP).unwrap();
+    // 24 runs, 4 seeds per point: shard k of 4 holds seed k of every grid point.
+    let r = run_sweep(&p, Shard::new(1, 4).unwrap(), &|| {});
+    assert_eq!(r.len(), 6);
+    let csv = r.runs_csv();
+    let runs: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(runs, ["1", "5", "9", "13", "17", "21"]);
+    assert!(
+        r.manifest_json().contains("\"shard_runs\": 6"),
+        "{}",
+        r.manifest_json()
+    );
 }
 
 #[test]
@@ -159,11 +209,12 @@ fn merge_refuses_missing_duplicate_and_foreign_shards() {
     let missing = merge_shards(&[s0.clone(), s2.clone()])
         .unwrap_err()
         .to_string();
-    assert!(missing.contains("run 8 is missing"), "{missing}");
+    // Shard 1 of 3 holds runs 1, 4, 7, ...
+    assert!(missing.contains("run 1 is missing"), "{missing}");
     let twice = merge_shards(&[s0.clone(), s1.clone(), s1.clone(), s2.clone()])
         .unwrap_err()
         .to_string();
-    assert!(twice.contains("run 8 is in two shards"), "{twice}");
+    assert!(twice.contains("run 1 is in two shards"), "{twice}");
     let other = plan(&SWEEP.replace("duration_s = 80.0", "duration_s = 81.0")).unwrap();
     let foreign = run_sweep(&other, Shard::new(1, 3).unwrap(), &|| {});
     let e = merge_shards(&[
