@@ -394,6 +394,25 @@ impl ParticlePredictor {
         pf
     }
 
+    /// The predictor afresh about a target at `pos` (m) moving at `vel` (m/s): what its
+    /// constructor returns for the same motion, configuration and prior spreads, the prior
+    /// moved to `pos` and `vel`, and the same `rng`, draw for draw. Everything was checked
+    /// at construction, so this cannot fail: the way to start one checked predictor in many
+    /// runs. A non-finite `pos` or `vel` keeps that part of this predictor's prior.
+    pub fn restarted(&self, pos: DVec2, vel: DVec2, rng: &mut Pcg64) -> Self {
+        let mut prior = self.prior;
+        if pos.is_finite() {
+            prior.pos = pos;
+        }
+        if vel.is_finite() {
+            prior.vel = vel;
+        }
+        let mut pf = self.clone();
+        pf.prior = prior;
+        pf.redraw(prior.pos, prior.pos_std_m, prior.vel, rng);
+        pf
+    }
+
     /// Redraws every particle around `center` with per-axis standard deviation `std_m`, with
     /// velocity `vel` (free space: plus the prior's velocity noise; road: direction only),
     /// and sets equal weights.
@@ -1025,6 +1044,29 @@ mod tests {
                 assert_eq!(cycle(dest, 5), cycle(source.clone(), 5));
             }
         }
+    }
+
+    #[test]
+    fn restarted_draws_as_the_constructor() {
+        let moved = TargetPrior {
+            pos: DVec2::new(40.0, 5.0),
+            vel: DVec2::new(-2.0, 1.0),
+            ..prior()
+        };
+        let config = PredictorConfig {
+            particle_count: 200,
+            ..PredictorConfig::default()
+        };
+        let motion = FreeSpaceMotion::new(0.1, 12.0).unwrap();
+        let proto = free(200, 30).0;
+        let mut rng = Pcg64::seed_from_u64(31);
+        let fresh = ParticlePredictor::free_space(motion, &moved, &config, &mut rng).unwrap();
+        let again = proto.restarted(moved.pos, moved.vel, &mut Pcg64::seed_from_u64(31));
+        assert_eq!(cycle(again, 7), cycle(fresh, 7));
+        let road_proto = road(200, 32);
+        let fresh = road(200, 33);
+        let again = road_proto.restarted(prior().pos, prior().vel, &mut Pcg64::seed_from_u64(33));
+        assert_eq!(cycle(again, 8), cycle(fresh, 8));
     }
 
     #[test]

@@ -33,7 +33,6 @@ use standoff_guidance::wind::follow_course;
 use standoff_guidance::{
     GuidanceCommand, GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, Tvfg,
 };
-use standoff_targets::{TargetModel, TargetState};
 
 use crate::RunResult;
 use crate::avoid::{Aim, Avoider};
@@ -41,7 +40,6 @@ use crate::metrics::MetricsAcc;
 use crate::plot::{ObstacleOutline, PlotData, UavPath};
 use crate::scenario::{Flag, LawKind, Scenario, UavConfig};
 use crate::summary::{Summary, UavSummary};
-use crate::targets::build_target;
 use crate::tracking::{Steer, Tracker};
 use crate::trajectory::{TrackSample, Trajectory, UavSample};
 
@@ -103,33 +101,16 @@ pub fn run(scenario: &Scenario) -> RunResult {
     let sim = &scenario.sim;
     let dt_s = sim.dt_s;
     let wind_vel = scenario.wind_vel;
-    let mut warnings = scenario.warnings.clone();
     let mut target_rng = Pcg64::seed_from_u64(sim.seed);
-    let mut target: Box<dyn TargetModel> = match build_target(&scenario.target, &mut target_rng) {
-        Ok(t) => t,
-        Err(e) => {
-            // Validation built the same model, so this cannot happen; stay defined anyway.
-            warnings.push(format!("target: {e}; the target stays at its start"));
-            Box::new(Parked(scenario.target.initial_pos()))
-        }
-    };
+    let mut target = scenario.target.model.start(&mut target_rng);
     let initial = target.state();
     let mut uavs: Vec<UavRun<'_>> = Vec::with_capacity(scenario.uavs.len());
     for (i, cfg) in scenario.uavs.iter().enumerate() {
         let mut rng = Pcg64::new(u128::from(sim.seed), 2 * i as u128 + 1);
-        let tracker = scenario.predictor.as_ref().and_then(|p| {
-            match Tracker::new(p, &scenario.target, initial, cfg, sim, &mut rng) {
-                Ok(t) => Some(t),
-                Err(e) => {
-                    // Validation built the same tracker; stay defined anyway.
-                    warnings.push(format!(
-                        "predictor for {}: {e}; it flies on the truth",
-                        cfg.name
-                    ));
-                    None
-                }
-            }
-        });
+        let tracker = scenario
+            .predictor
+            .as_ref()
+            .map(|p| Tracker::new(p, i, initial, sim, &mut rng));
         uavs.push(UavRun {
             cfg,
             law: build_law(cfg),
@@ -245,7 +226,7 @@ pub fn run(scenario: &Scenario) -> RunResult {
             target.advance(dt_s, &mut target_rng);
         }
     }
-    finish(scenario, warnings, &uavs, trajectory)
+    finish(scenario, &uavs, trajectory)
 }
 
 /// The command for a UAV with a predictor: its law about the estimate at the nominal speed,
@@ -322,21 +303,6 @@ fn follow_ground(
     follow_course(dir, &input)
 }
 
-/// A target that stays where it is: the fallback if a model cannot be built.
-#[derive(Debug)]
-struct Parked(DVec2);
-
-impl TargetModel for Parked {
-    fn state(&self) -> TargetState {
-        TargetState {
-            pos: self.0,
-            vel: DVec2::ZERO,
-        }
-    }
-
-    fn advance(&mut self, _dt_s: f64, _rng: &mut Pcg64) {}
-}
-
 /// A UAV's validation flags plus [`Flag::OrbitInfeasible`] when its law left the requested
 /// orbit (a tlvfg-plus fallback).
 fn uav_flags(u: &UavRun<'_>) -> Vec<Flag> {
@@ -348,12 +314,10 @@ fn uav_flags(u: &UavRun<'_>) -> Vec<Flag> {
     flags
 }
 
-fn finish(
-    scenario: &Scenario,
-    mut warnings: Vec<String>,
-    uavs: &[UavRun<'_>],
-    trajectory: Trajectory,
-) -> RunResult {
+/// The summary and plot data of a finished run: the validation warnings, then each UAV's
+/// fallback sentence.
+fn finish(scenario: &Scenario, uavs: &[UavRun<'_>], trajectory: Trajectory) -> RunResult {
+    let mut warnings = scenario.warnings.clone();
     warnings.extend(
         uavs.iter()
             .filter_map(|u| u.modes.sentence(&u.cfg.name, u.cfg.standoff_radius_m)),
@@ -381,7 +345,7 @@ fn finish(
         duration_s: sim.duration_s(),
         dt_s: sim.dt_s,
         seed: sim.seed,
-        target_model: scenario.target.model_key().to_owned(),
+        target_model: scenario.target.spec.model_key().to_owned(),
         flags,
         warnings,
         metrics: (uav_summaries.len() == 1).then(|| uav_summaries[0].metrics.clone()),
@@ -426,6 +390,7 @@ fn finish(
             .unwrap_or_default(),
         roads: scenario
             .target
+            .spec
             .road_network()
             .map(|n| n.segments().collect())
             .unwrap_or_default(),

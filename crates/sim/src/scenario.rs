@@ -11,7 +11,10 @@ use std::sync::Arc;
 use glam::DVec2;
 use serde::Serialize;
 use standoff_guidance::{InfeasibleOrbit, OrbitDirection, UavLimits, UavState};
+use standoff_predict::{ParticlePredictor, SensorModel};
 use standoff_targets::{RoadMotion, RoadNetwork};
+
+use crate::targets::TargetPrototype;
 
 /// Which guidance law a UAV flies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -231,6 +234,15 @@ impl TargetSpec {
     }
 }
 
+/// The target as validation checked it: its description and the model built from it.
+#[derive(Debug, Clone)]
+pub(crate) struct Target {
+    /// What the file says, in SI units.
+    pub(crate) spec: TargetSpec,
+    /// The model the targets crate built from `spec`, started afresh by every run.
+    pub(crate) model: TargetPrototype,
+}
+
 /// How the particles of a [`PredictorSettings`] move.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
@@ -268,6 +280,19 @@ pub struct PredictorSettings {
     pub motion: ParticleMotion,
     /// The manoeuvres that bound the reachable region of the candidates.
     pub reachable_model: standoff_predict::ReachableModel,
+}
+
+/// `[predictor]` as validation checked it: the settings and what the predict crate built
+/// from them.
+#[derive(Debug, Clone)]
+pub(crate) struct Prediction {
+    /// The settings as given.
+    pub(crate) settings: PredictorSettings,
+    /// The particles the predict crate accepted, drawn about the target's start; every run
+    /// restarts them from the run's target state (`ParticlePredictor::restarted`).
+    pub(crate) particles: ParticlePredictor,
+    /// Each UAV's sensor, in UAV order.
+    pub(crate) sensors: Vec<SensorModel>,
 }
 
 /// `[[obstacles]]` and `[avoidance]`: the no-fly zones and how the UAVs plan around them
@@ -317,9 +342,9 @@ pub struct Scenario {
     pub(crate) sim: SimSettings,
     pub(crate) wind_vel: DVec2,
     pub(crate) uavs: Vec<UavConfig>,
-    pub(crate) target: TargetSpec,
+    pub(crate) target: Target,
     pub(crate) metrics: MetricsSettings,
-    pub(crate) predictor: Option<PredictorSettings>,
+    pub(crate) predictor: Option<Prediction>,
     pub(crate) obstacles: Option<ObstacleSettings>,
     pub(crate) sweep: Option<toml::Table>,
 }
@@ -352,7 +377,7 @@ impl Scenario {
 
     /// The target model.
     pub fn target(&self) -> &TargetSpec {
-        &self.target
+        &self.target.spec
     }
 
     /// Metric settings.
@@ -362,7 +387,7 @@ impl Scenario {
 
     /// The particle predictor settings, if the scenario has `[predictor]`.
     pub fn predictor(&self) -> Option<&PredictorSettings> {
-        self.predictor.as_ref()
+        self.predictor.as_ref().map(|p| &p.settings)
     }
 
     /// The obstacles and avoidance settings, if the scenario has `[[obstacles]]`.

@@ -22,13 +22,12 @@ use glam::DVec2;
 use rand_pcg::Pcg64;
 use standoff_guidance::{UavLimits, UavState};
 use standoff_predict::{
-    Destination, Estimate, FreeSpaceMotion, Observation, ParticlePredictor, Planner,
-    PredictorConfig, ReachLimits, ReachableModel, ReachableRegion, SensorModel, SteeringMode,
-    TargetPrior, steering_mode,
+    Destination, Estimate, Observation, ParticlePredictor, Planner, ReachLimits, ReachableModel,
+    ReachableRegion, SensorModel, SteeringMode, steering_mode,
 };
 use standoff_targets::TargetState;
 
-use crate::scenario::{ParticleMotion, PredictorSettings, SimSettings, TargetSpec, UavConfig};
+use crate::scenario::{Prediction, SimSettings};
 
 /// The UAV orbits the estimate only while the particle spread is at most this share of the
 /// field-of-view radius (a concentrated cloud); otherwise it flies to the destination.
@@ -66,67 +65,32 @@ pub(crate) struct Tracker {
 }
 
 impl Tracker {
-    /// A tracker whose particles start from the target's state `initial` at t = 0, with
-    /// the prior's position and velocity spreads of `settings`.
-    ///
-    /// Errors: the predict crate's message for parameters it refuses.
+    /// UAV `uav`'s tracker for a run whose target starts in state `initial` (t = 0): the
+    /// checked particles of `prediction` restarted about `initial` with the prior's spreads
+    /// (drawn from `rng`), and the UAV's checked sensor.
     pub(crate) fn new(
-        settings: &PredictorSettings,
-        target: &TargetSpec,
+        prediction: &Prediction,
+        uav: usize,
         initial: TargetState,
-        uav: &UavConfig,
         sim: &SimSettings,
         rng: &mut Pcg64,
-    ) -> Result<Self, String> {
-        let prior = TargetPrior {
-            pos: initial.pos,
-            pos_std_m: settings.initial_position_std_m,
-            vel: initial.vel,
-            vel_std_m_s: settings.initial_velocity_std_m_s,
-        };
-        let config = PredictorConfig {
-            particle_count: settings.particles,
-            resample_threshold: settings.resample_threshold,
-            gate_sigmas: settings.gate_sigmas,
-        };
-        let pf = match (settings.motion, target) {
-            (
-                ParticleMotion::Road,
-                TargetSpec::Road {
-                    network, motion, ..
-                },
-            ) => ParticlePredictor::road(network.clone(), *motion, &prior, &config, rng),
-            (ParticleMotion::Road, _) => {
-                return Err("road particles need a road target".to_owned());
-            }
-            (
-                ParticleMotion::FreeSpace {
-                    accel_noise_m_s_per_sqrt_s,
-                    speed_max_m_s,
-                },
-                _,
-            ) => FreeSpaceMotion::new(accel_noise_m_s_per_sqrt_s, speed_max_m_s)
-                .and_then(|m| ParticlePredictor::free_space(m, &prior, &config, rng)),
-        }
-        .map_err(|e| e.to_string())?;
-        let sensor = SensorModel::new(
-            uav.fov_radius_m,
-            uav.detection_probability,
-            uav.measurement_noise_std_m,
-        )
-        .map_err(|e| e.to_string())?;
+    ) -> Self {
+        let pf = prediction
+            .particles
+            .restarted(initial.pos, initial.vel, rng);
         let estimate = pf.estimate();
-        Ok(Self {
+        let settings = &prediction.settings;
+        Self {
             pf,
             planner: Planner::new(),
-            sensor,
+            sensor: prediction.sensors[uav],
             candidates: settings.candidates,
             reachable_model: settings.reachable_model,
             horizon_s: sim.planning_every_steps as f64 * sim.dt_s,
             estimate,
             destination: None,
             ahead: None,
-        })
+        }
     }
 
     /// The look at sample `k` from `uav_pos` at a target truly at `target_pos`: predict by

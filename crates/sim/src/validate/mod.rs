@@ -312,9 +312,10 @@ impl Checker<'_> {
             Some(t) => self.target(t, &target_path, path),
             None => None,
         };
+        let target_spec = target.as_ref().map(|t| &t.spec);
         let uavs_path = root.key("uavs");
         let uavs = match self.section(file.uavs, &uavs_path, "[[uavs]]") {
-            Some(u) => self.uavs(u, &uavs_path, target.as_ref(), wind_speed, sim.as_ref()),
+            Some(u) => self.uavs(u, &uavs_path, target_spec, wind_speed, sim.as_ref()),
             None => None,
         };
         let metrics = self.metrics(
@@ -341,7 +342,7 @@ impl Checker<'_> {
                 None
             }
             (Some(list), avoidance) => self
-                .obstacles(list, avoidance, uavs.as_deref(), target.as_ref())
+                .obstacles(list, avoidance, uavs.as_deref(), target_spec)
                 .map(Some),
         };
         Some(Scenario {

@@ -1,32 +1,38 @@
 //! Validation of `[predictor]`: particle counts, motion, and a trial construction.
 
+use std::sync::Arc;
+
 use rand::SeedableRng;
 use rand_pcg::Pcg64;
-use standoff_predict::ReachableModel;
+use standoff_predict::{
+    FreeSpaceMotion, ParticlePredictor, PredictorConfig, ReachableModel, SensorModel, TargetPrior,
+};
+use standoff_targets::{RoadMotion, RoadNetwork};
 
 use super::{Checker, Rule};
 use crate::file::PredictorFile;
 use crate::limits;
 use crate::locate::KeyPath;
-use crate::scenario::{ParticleMotion, PredictorSettings, SimSettings, TargetSpec, UavConfig};
-use crate::targets::build_target;
-use crate::tracking::Tracker;
+use crate::scenario::{
+    ParticleMotion, Prediction, PredictorSettings, SimSettings, Target, TargetSpec, UavConfig,
+};
 
 impl Checker<'_> {
     pub(super) fn predictor(
         &mut self,
         f: PredictorFile,
         p: &KeyPath,
-        target: Option<&TargetSpec>,
+        target: Option<&Target>,
         uavs: Option<&[UavConfig]>,
         sim: Option<&SimSettings>,
-    ) -> Option<PredictorSettings> {
+    ) -> Option<Prediction> {
+        let defaults = PredictorConfig::default();
         let particles = self.int_or(
             f.particles,
             &p.key("particles"),
             1,
             limits::MAX_PARTICLES as i64,
-            100,
+            defaults.particle_count as i64,
         );
         let candidates = self.int_or(
             f.candidates,
@@ -39,9 +45,14 @@ impl Checker<'_> {
             f.resample_threshold,
             &p.key("resample_threshold"),
             Rule::Within(0.0, 1.0),
-            0.5,
+            defaults.resample_threshold,
         );
-        let gate = self.num_or(f.gate_sigmas, &p.key("gate_sigmas"), Rule::Positive, 6.0);
+        let gate = self.num_or(
+            f.gate_sigmas,
+            &p.key("gate_sigmas"),
+            Rule::Positive,
+            defaults.gate_sigmas,
+        );
         let pos_std = self.num_or(
             f.initial_position_std_m,
             &p.key("initial_position_std_m"),
@@ -69,7 +80,8 @@ impl Checker<'_> {
                 None
             }
         };
-        let motion = self.particle_motion(&f, p, target?);
+        let target = target?;
+        let motion = self.particle_motion(&f, p, &target.spec);
         if let (Some(n), Some(sim), Some(uavs)) = (particles, sim, uavs) {
             let updates = n
                 .saturating_mul(sim.steps + 1)
@@ -88,6 +100,7 @@ impl Checker<'_> {
                 return None;
             }
         }
+        let motion = motion?;
         let settings = PredictorSettings {
             particles: usize::try_from(particles?).ok()?,
             candidates: usize::try_from(candidates?).ok()?,
@@ -95,12 +108,14 @@ impl Checker<'_> {
             gate_sigmas: gate?,
             initial_position_std_m: pos_std?,
             initial_velocity_std_m_s: vel_std?,
-            motion: motion?,
+            motion: motion.described(),
             reachable_model: reachable?,
         };
-        // The predict crate has the final word: build each UAV's tracker once.
-        let (target, uavs, sim) = (target?, uavs?, sim?);
-        let mut ok = true;
+        let uavs = uavs?;
+        // The predict crate has the final word: it builds the particles and each UAV's
+        // sensor, once, here.
+        let particles = self.particles(&settings, motion, target, p);
+        let mut sensors = Vec::with_capacity(uavs.len());
         for (i, uav) in uavs.iter().enumerate() {
             let noise_key = KeyPath::root()
                 .key("uavs")
@@ -111,33 +126,80 @@ impl Checker<'_> {
                     &noise_key,
                     "must be > 0 with a [predictor] (the particle likelihood needs sensor noise)",
                 );
-                ok = false;
                 continue;
             }
-            let mut rng = Pcg64::seed_from_u64(0);
-            let initial = match build_target(target, &mut rng) {
-                Ok(t) => t.state(),
-                Err(_) => return None, // reported with [target]
-            };
-            if let Err(e) = Tracker::new(&settings, target, initial, uav, sim, &mut rng) {
-                self.problem(p, format!("for uavs[{i}]: {e}"));
-                ok = false;
+            match SensorModel::new(
+                uav.fov_radius_m,
+                uav.detection_probability,
+                uav.measurement_noise_std_m,
+            ) {
+                Ok(sensor) => sensors.push(sensor),
+                Err(e) => self.problem(p, format!("for uavs[{i}]: {e}")),
             }
         }
-        ok.then_some(settings)
+        let particles = particles?;
+        (sensors.len() == uavs.len()).then_some(Prediction {
+            settings,
+            particles,
+            sensors,
+        })
     }
 
-    fn particle_motion(
+    /// The particles of `settings`, drawn about the target's start from a stream of seed
+    /// 0 (every run restarts them), or the predict crate's refusal as a problem at `p`.
+    fn particles(
+        &mut self,
+        settings: &PredictorSettings,
+        motion: Particles<'_>,
+        target: &Target,
+        p: &KeyPath,
+    ) -> Option<ParticlePredictor> {
+        let start = target.model.state();
+        let prior = TargetPrior {
+            pos: start.pos,
+            pos_std_m: settings.initial_position_std_m,
+            vel: start.vel,
+            vel_std_m_s: settings.initial_velocity_std_m_s,
+        };
+        let config = PredictorConfig {
+            particle_count: settings.particles,
+            resample_threshold: settings.resample_threshold,
+            gate_sigmas: settings.gate_sigmas,
+        };
+        let mut rng = Pcg64::seed_from_u64(0);
+        let built = match motion {
+            Particles::Road(network, road) => {
+                ParticlePredictor::road(network.clone(), road, &prior, &config, &mut rng)
+            }
+            Particles::FreeSpace(free) => {
+                ParticlePredictor::free_space(free, &prior, &config, &mut rng)
+            }
+        };
+        match built {
+            Ok(pf) => Some(pf),
+            Err(e) => {
+                self.problem(p, e.to_string());
+                None
+            }
+        }
+    }
+
+    fn particle_motion<'t>(
         &mut self,
         f: &PredictorFile,
         p: &KeyPath,
-        target: &TargetSpec,
-    ) -> Option<ParticleMotion> {
+        target: &'t TargetSpec,
+    ) -> Option<Particles<'t>> {
         let key = p.key("motion");
-        let is_road = matches!(target, TargetSpec::Road { .. });
+        let on_roads = match target {
+            TargetSpec::Road {
+                network, motion, ..
+            } => Some(Particles::Road(network, *motion)),
+            _ => None,
+        };
         let road = match f.motion.as_deref() {
-            None => is_road,
-            Some("road") if is_road => true,
+            None => on_roads,
+            Some("road") if on_roads.is_some() => on_roads,
             Some("road") => {
                 self.problem(
                     &key,
@@ -148,7 +210,7 @@ impl Checker<'_> {
                 );
                 return None;
             }
-            Some("free-space") => false,
+            Some("free-space") => None,
             Some(other) => {
                 self.problem(
                     &key,
@@ -161,7 +223,7 @@ impl Checker<'_> {
         };
         let noise_key = p.key("accel_noise_m_s_per_sqrt_s");
         let vmax_key = p.key("speed_max_m_s");
-        if road {
+        if let Some(road) = road {
             for (given, k) in [
                 (f.accel_noise_m_s_per_sqrt_s.is_some(), &noise_key),
                 (f.speed_max_m_s.is_some(), &vmax_key),
@@ -175,7 +237,7 @@ impl Checker<'_> {
                     return None;
                 }
             }
-            return Some(ParticleMotion::Road);
+            return Some(road);
         }
         // Free space: default to the target's own NCV parameters where it has them.
         let (noise_default, vmax_default) = match target {
@@ -208,9 +270,33 @@ impl Checker<'_> {
                 None
             }
         };
-        Some(ParticleMotion::FreeSpace {
-            accel_noise_m_s_per_sqrt_s: noise?,
-            speed_max_m_s: vmax?,
-        })
+        match FreeSpaceMotion::new(noise?, vmax?) {
+            Ok(m) => Some(Particles::FreeSpace(m)),
+            Err(e) => {
+                self.problem(p, e.to_string());
+                None
+            }
+        }
+    }
+}
+
+/// How the particles move, as checked: on the road target's network with its motion, or
+/// in free space.
+#[derive(Clone, Copy)]
+enum Particles<'t> {
+    Road(&'t Arc<RoadNetwork>, RoadMotion),
+    FreeSpace(FreeSpaceMotion),
+}
+
+impl Particles<'_> {
+    /// The settings' description of this motion.
+    fn described(self) -> ParticleMotion {
+        match self {
+            Self::Road(..) => ParticleMotion::Road,
+            Self::FreeSpace(m) => ParticleMotion::FreeSpace {
+                accel_noise_m_s_per_sqrt_s: m.accel_noise_m_s_per_sqrt_s,
+                speed_max_m_s: m.speed_max_m_s,
+            },
+        }
     }
 }

@@ -4,16 +4,14 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use glam::DVec2;
-use rand::SeedableRng;
-use rand_pcg::Pcg64;
 use standoff_targets::{RoadMotion, RoadNetwork};
 
 use super::{Checker, Limited, Rule, read_limited, show};
 use crate::file::TargetFile;
 use crate::limits;
 use crate::locate::KeyPath;
-use crate::scenario::TargetSpec;
-use crate::targets::build_target;
+use crate::scenario::{Target, TargetSpec};
+use crate::targets::TargetPrototype;
 
 impl Checker<'_> {
     pub(super) fn target(
@@ -21,7 +19,7 @@ impl Checker<'_> {
         t: TargetFile,
         p: &KeyPath,
         scenario_path: &Path,
-    ) -> Option<TargetSpec> {
+    ) -> Option<Target> {
         let model_key = p.key("model");
         let model = self.required(t.model.clone(), &model_key)?;
         let allowed: &[&str] = match model.as_str() {
@@ -175,12 +173,13 @@ impl Checker<'_> {
         }
         let spec = spec?;
         // The targets crate has the final word on its parameters.
-        let mut rng = Pcg64::seed_from_u64(0);
-        if let Err(e) = build_target(&spec, &mut rng) {
-            self.problem(p, e.to_string());
-            return None;
+        match TargetPrototype::new(&spec) {
+            Ok(model) => Some(Target { spec, model }),
+            Err(e) => {
+                self.problem(p, e.to_string());
+                None
+            }
         }
-        Some(spec)
     }
 
     fn target_pos(&mut self, t: &TargetFile, p: &KeyPath) -> Option<DVec2> {

@@ -119,6 +119,10 @@ impl RoadMotion {
 #[derive(Debug, Clone)]
 pub struct RoadWalker {
     network: Arc<RoadNetwork>,
+    /// Where the walker started, before any direction draw ([`Self::restarted`]).
+    start: RoadPosition,
+    /// Whether the start's direction was drawn ([`Self::new`]) or given ([`Self::at`]).
+    draws_direction: bool,
     pos: RoadPosition,
     motion: RoadMotion,
     base_speed_m_s: f64,
@@ -140,13 +144,9 @@ impl RoadWalker {
         rng: &mut Pcg64,
     ) -> Result<Self, TargetError> {
         validate::point(|| "start_pos".into(), start_pos)?;
-        let mut pos = network.closest(start_pos);
-        if let Some(rev) = network.reverse(&pos)
-            && rng.random::<bool>()
-        {
-            pos = rev;
-        }
-        Self::at(network, pos, motion, rng)
+        motion.validate()?;
+        let start = network.closest(start_pos);
+        Ok(Self::drawn(network, start, true, motion, rng))
     }
 
     /// A walker starting exactly at `pos` (direction included), with a base speed drawn
@@ -161,14 +161,50 @@ impl RoadWalker {
         rng: &mut Pcg64,
     ) -> Result<Self, TargetError> {
         motion.validate()?;
+        Ok(Self::drawn(network, pos, false, motion, rng))
+    }
+
+    /// The walker afresh from its start: what the constructor that built it
+    /// ([`Self::new`] or [`Self::at`]) returns for the same arguments and `rng`, draw for
+    /// draw (the direction, for `new`, then the base speed). Its parameters were checked
+    /// then, so this cannot fail: the way to start one checked walker in many runs.
+    pub fn restarted(&self, rng: &mut Pcg64) -> Self {
+        Self::drawn(
+            self.network.clone(),
+            self.start,
+            self.draws_direction,
+            self.motion,
+            rng,
+        )
+    }
+
+    /// A walker at `start` (either of its directions with probability 1/2 when
+    /// `draws_direction`), with a base speed drawn in the speed range of the checked
+    /// `motion`.
+    fn drawn(
+        network: Arc<RoadNetwork>,
+        start: RoadPosition,
+        draws_direction: bool,
+        motion: RoadMotion,
+        rng: &mut Pcg64,
+    ) -> Self {
+        let mut pos = start;
+        if draws_direction
+            && let Some(rev) = network.reverse(&start)
+            && rng.random::<bool>()
+        {
+            pos = rev;
+        }
         let base_speed_m_s = motion.sample_base_speed(rng);
-        Ok(Self {
+        Self {
             network,
+            start,
+            draws_direction,
             pos,
             motion,
             base_speed_m_s,
             speed_m_s: base_speed_m_s,
-        })
+        }
     }
 
     /// Where the walker is on the network (lane and offset).
@@ -348,6 +384,51 @@ mod tests {
         }
         assert_eq!(w.state().pos, DVec2::new(10.0, 0.0));
         assert_eq!(w.state().vel, DVec2::ZERO);
+    }
+
+    #[test]
+    fn restarted_draws_as_its_constructor() {
+        let net = Arc::new(
+            RoadNetwork::new(
+                vec![DVec2::ZERO, DVec2::new(100.0, 0.0)],
+                &[RoadEdge {
+                    from: 0,
+                    to: 1,
+                    oneway: false,
+                }],
+            )
+            .unwrap(),
+        );
+        let start = DVec2::new(30.0, 2.0);
+        let proto =
+            RoadWalker::new(net.clone(), start, motion(), &mut Pcg64::seed_from_u64(0)).unwrap();
+        let placed = RoadWalker::at(
+            net.clone(),
+            proto.position(),
+            motion(),
+            &mut Pcg64::seed_from_u64(0),
+        )
+        .unwrap();
+        for seed in 1..40 {
+            let fresh = RoadWalker::new(
+                net.clone(),
+                start,
+                motion(),
+                &mut Pcg64::seed_from_u64(seed),
+            )
+            .unwrap();
+            let mut rng = Pcg64::seed_from_u64(seed);
+            let again = proto.restarted(&mut rng);
+            assert_eq!(again.position(), fresh.position());
+            assert_eq!(again.base_speed_m_s(), fresh.base_speed_m_s());
+            // The same stream afterwards: both consumed the same draws.
+            let mut rng_fresh = Pcg64::seed_from_u64(seed);
+            let _ = RoadWalker::new(net.clone(), start, motion(), &mut rng_fresh).unwrap();
+            assert_eq!(rng, rng_fresh);
+            // `at` keeps its direction.
+            let kept = placed.restarted(&mut Pcg64::seed_from_u64(seed));
+            assert_eq!(kept.position(), placed.position());
+        }
     }
 
     #[test]
