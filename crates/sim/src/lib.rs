@@ -20,6 +20,7 @@
 //! | Trajectory and its CSV | [`Trajectory`], [`Sample`], [`UavSample`], [`TrackSample`], [`trajectory_csv`] |
 //! | Plot data for the CLI's SVG | [`PlotData`], [`UavPath`], [`ObstacleOutline`] |
 //! | Atomic output files | [`write_outputs_atomic`] |
+//! | The eight keys with a fixed set of values, their decoder and messages | [`Keyed`], [`keyed`] |
 //! | Resource limits | [`limits`] |
 //! | Monte Carlo sweeps: `[sweep]` grid x seeds, shards, merge, `runs.csv` / `stats.csv` | [`sweep`] |
 //!
@@ -74,6 +75,7 @@
 mod avoid;
 mod error;
 mod file;
+pub mod keyed;
 pub mod limits;
 mod locate;
 mod metrics;
@@ -89,6 +91,7 @@ mod trajectory;
 mod validate;
 
 pub use error::{Problem, ScenarioError};
+pub use keyed::Keyed;
 pub use metrics::Metrics;
 pub use output::write_outputs_atomic;
 pub use plot::{ObstacleOutline, PlotData, UavPath};

@@ -14,6 +14,7 @@ use standoff_guidance::{InfeasibleOrbit, OrbitDirection, UavLimits, UavState};
 use standoff_predict::{ParticlePredictor, SensorModel};
 use standoff_targets::{RoadMotion, RoadNetwork};
 
+use crate::keyed::Keyed;
 use crate::targets::TargetPrototype;
 
 /// Which guidance law a UAV flies.
@@ -30,12 +31,12 @@ pub enum LawKind {
     TLvfgPlus,
 }
 
-impl LawKind {
-    /// All laws, in the order the docs list them.
-    pub const ALL: [LawKind; 4] = [Self::Lvfg, Self::Tvfg, Self::TLvfg, Self::TLvfgPlus];
+impl Keyed for LawKind {
+    const WHAT: &'static str = "law";
+    /// In the order the docs list them.
+    const ALL: &'static [Self] = &[Self::Lvfg, Self::Tvfg, Self::TLvfg, Self::TLvfgPlus];
 
-    /// The scenario-file key of the law: `lvfg`, `tvfg`, `tlvfg`, `tlvfg-plus`.
-    pub fn key(self) -> &'static str {
+    fn key(self) -> &'static str {
         match self {
             Self::Lvfg => "lvfg",
             Self::Tvfg => "tvfg",
@@ -43,10 +44,19 @@ impl LawKind {
             Self::TLvfgPlus => "tlvfg-plus",
         }
     }
+}
 
-    /// The law for a scenario-file key, `None` for an unknown key.
+impl LawKind {
+    /// The scenario-file key of the law: `lvfg`, `tvfg`, `tlvfg`, `tlvfg-plus` (as
+    /// [`Keyed::key`], without the trait in scope).
+    pub fn key(self) -> &'static str {
+        Keyed::key(self)
+    }
+
+    /// The law for a scenario-file key, `None` for an unknown key (as [`Keyed::from_key`],
+    /// without the trait in scope).
     pub fn from_key(key: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|l| l.key() == key)
+        <Self as Keyed>::from_key(key)
     }
 }
 
@@ -202,13 +212,18 @@ impl TargetSpec {
     /// The model's scenario-file key (`stationary`, `constant-velocity`, `ncv`,
     /// `speed-waypoints`, `timed-waypoints`, `road`).
     pub fn model_key(&self) -> &'static str {
+        self.model().key()
+    }
+
+    /// The model of `target.model`.
+    pub(crate) fn model(&self) -> TargetModelKind {
         match self {
-            Self::Stationary { .. } => "stationary",
-            Self::ConstantVelocity { .. } => "constant-velocity",
-            Self::NearlyConstantVelocity { .. } => "ncv",
-            Self::SpeedWaypoints { .. } => "speed-waypoints",
-            Self::TimedWaypoints { .. } => "timed-waypoints",
-            Self::Road { .. } => "road",
+            Self::Stationary { .. } => TargetModelKind::Stationary,
+            Self::ConstantVelocity { .. } => TargetModelKind::ConstantVelocity,
+            Self::NearlyConstantVelocity { .. } => TargetModelKind::Ncv,
+            Self::SpeedWaypoints { .. } => TargetModelKind::SpeedWaypoints,
+            Self::TimedWaypoints { .. } => TargetModelKind::TimedWaypoints,
+            Self::Road { .. } => TargetModelKind::Road,
         }
     }
 
@@ -230,6 +245,40 @@ impl TargetSpec {
         match self {
             Self::Road { network, .. } => Some(network),
             _ => None,
+        }
+    }
+}
+
+/// The value of `target.model`: which [`TargetSpec`] a file describes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum TargetModelKind {
+    Stationary,
+    ConstantVelocity,
+    Ncv,
+    SpeedWaypoints,
+    TimedWaypoints,
+    Road,
+}
+
+impl Keyed for TargetModelKind {
+    const WHAT: &'static str = "target model";
+    const ALL: &'static [Self] = &[
+        Self::Stationary,
+        Self::ConstantVelocity,
+        Self::Ncv,
+        Self::SpeedWaypoints,
+        Self::TimedWaypoints,
+        Self::Road,
+    ];
+
+    fn key(self) -> &'static str {
+        match self {
+            Self::Stationary => "stationary",
+            Self::ConstantVelocity => "constant-velocity",
+            Self::Ncv => "ncv",
+            Self::SpeedWaypoints => "speed-waypoints",
+            Self::TimedWaypoints => "timed-waypoints",
+            Self::Road => "road",
         }
     }
 }

@@ -224,32 +224,6 @@ pub enum InfeasibleOrbit {
     AdaptRadius,
 }
 
-impl InfeasibleOrbit {
-    /// Every choice, default first.
-    pub const ALL: [InfeasibleOrbit; 3] =
-        [Self::RecedingHorizon, Self::TurnLimited, Self::AdaptRadius];
-
-    /// The scenario-file key: `receding-horizon`, `turn-limited`, `adapt-radius`.
-    ///
-    /// ```
-    /// use standoff_guidance::InfeasibleOrbit;
-    /// assert_eq!(InfeasibleOrbit::from_key("turn-limited"), Some(InfeasibleOrbit::TurnLimited));
-    /// assert_eq!(InfeasibleOrbit::default().key(), "receding-horizon");
-    /// ```
-    pub fn key(self) -> &'static str {
-        match self {
-            Self::RecedingHorizon => "receding-horizon",
-            Self::TurnLimited => "turn-limited",
-            Self::AdaptRadius => "adapt-radius",
-        }
-    }
-
-    /// The choice for a scenario-file key, `None` for an unknown key.
-    pub fn from_key(key: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|c| c.key() == key)
-    }
-}
-
 impl TlvfgPlus {
     /// `tlvfg-plus` for standoff radius `radius_m` orbiting in `direction`. A NaN or
     /// negative radius counts as 0.

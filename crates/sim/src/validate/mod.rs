@@ -18,6 +18,7 @@ use glam::DVec2;
 
 use crate::error::{Problem, ScenarioError};
 use crate::file::{MetricsFile, ScenarioFile, SimFile, WindFile};
+use crate::keyed::{self, Keyed};
 use crate::limits;
 use crate::locate::{KeyPath, Locator};
 use crate::scenario::{MetricsSettings, Scenario, SimSettings};
@@ -234,6 +235,24 @@ impl Checker<'_> {
             self.problem(path, format!("missing required section {header}"));
         }
         v
+    }
+
+    /// The value of `K` whose key is `key`, or a problem at `path` listing every accepted
+    /// key.
+    fn keyed<K: Keyed>(&mut self, key: &str, path: &KeyPath) -> Option<K> {
+        let v = K::from_key(key);
+        if v.is_none() {
+            self.problem(path, keyed::unknown::<K>(key));
+        }
+        v
+    }
+
+    /// An optional keyed value: `default` when absent, else as [`Self::keyed`].
+    fn keyed_or<K: Keyed>(&mut self, key: Option<&str>, path: &KeyPath, default: K) -> Option<K> {
+        match key {
+            None => Some(default),
+            Some(key) => self.keyed(key, path),
+        }
     }
 
     /// Checks `v` against `rule`; `None` (and a problem) when it fails.

@@ -5,6 +5,7 @@ use standoff_obstacles::{Obstacle, ObstacleField, PaperConfig, Planner};
 
 use super::{Checker, Rule};
 use crate::file::{AvoidanceFile, ObstacleFile};
+use crate::keyed::Keyed;
 use crate::limits;
 use crate::locate::KeyPath;
 use crate::scenario::{ObstacleSettings, TargetSpec, UavConfig};
@@ -39,17 +40,9 @@ impl Checker<'_> {
         }
         let a = avoidance.unwrap_or_default();
         let ap = KeyPath::root().key("avoidance");
-        let planner = match a.planner.as_deref() {
-            None | Some("exact") => Some(Planner::Exact),
-            Some("paper") => Some(Planner::Paper(PaperConfig::default())),
-            Some(other) => {
-                self.problem(
-                    &ap.key("planner"),
-                    format!("unknown planner {other:?}, expected \"exact\" or \"paper\""),
-                );
-                None
-            }
-        };
+        let planner = self
+            .keyed_or(a.planner.as_deref(), &ap.key("planner"), PlannerKind::Exact)
+            .map(PlannerKind::planner);
         let margin = match a.safety_margin_m {
             None => Some(None),
             Some(m) => self
@@ -86,23 +79,9 @@ impl Checker<'_> {
 
     fn obstacle(&mut self, o: ObstacleFile, p: &KeyPath) -> Option<Obstacle> {
         let shape_key = p.key("shape");
-        let shape = self.required(o.shape.clone(), &shape_key)?;
-        let allowed: &[&str] = match shape.as_str() {
-            "circle" => &["center_m", "radius_m"],
-            "polygon" => &["vertices_m"],
-            "rectangle" => &["center_m", "half_extents_m", "rotation_deg"],
-            "capsule" => &["from_m", "to_m", "radius_m"],
-            other => {
-                self.problem(
-                    &shape_key,
-                    format!(
-                        "unknown obstacle shape {other:?}, expected one of \"circle\", \
-                         \"polygon\", \"rectangle\", \"capsule\""
-                    ),
-                );
-                return None;
-            }
-        };
+        let name = self.required(o.shape.clone(), &shape_key)?;
+        let shape: Shape = self.keyed(&name, &shape_key)?;
+        let allowed = shape.keys();
         let present = [
             ("center_m", o.center_m.is_some()),
             ("radius_m", o.radius_m.is_some()),
@@ -118,7 +97,7 @@ impl Checker<'_> {
                 self.problem(
                     &p.key(key),
                     format!(
-                        "is not a key of obstacle shape {shape:?} (its keys: {}, appears_at_s)",
+                        "is not a key of obstacle shape {name:?} (its keys: {}, appears_at_s)",
                         allowed.join(", ")
                     ),
                 );
@@ -131,13 +110,13 @@ impl Checker<'_> {
             Rule::NonNegative,
             0.0,
         );
-        let built = match shape.as_str() {
-            "circle" => {
+        let built = match shape {
+            Shape::Circle => {
                 let c = self.req_point(o.center_m, &p.key("center_m"));
                 let r = self.num(o.radius_m, &p.key("radius_m"), Rule::Positive);
                 Obstacle::circle(c?, r?)
             }
-            "polygon" => {
+            Shape::Polygon => {
                 let key = p.key("vertices_m");
                 let v = self.required(o.vertices_m, &key)?;
                 if v.len() > limits::MAX_POLYGON_VERTICES {
@@ -158,7 +137,7 @@ impl Checker<'_> {
                 let pts: Option<Vec<DVec2>> = pts.into_iter().collect();
                 Obstacle::convex_polygon(&pts?)
             }
-            "rectangle" => {
+            Shape::Rectangle => {
                 let c = self.req_point(o.center_m, &p.key("center_m"));
                 let key = p.key("half_extents_m");
                 let h = self.required(o.half_extents_m, &key).and_then(|h| {
@@ -169,7 +148,7 @@ impl Checker<'_> {
                 let rot = self.num_or(o.rotation_deg, &p.key("rotation_deg"), Rule::Finite, 0.0);
                 Obstacle::rectangle(c?, h?, rot?.to_radians())
             }
-            _ => {
+            Shape::Capsule => {
                 let a = self.req_point(o.from_m, &p.key("from_m"));
                 let b = self.req_point(o.to_m, &p.key("to_m"));
                 let r = self.num(o.radius_m, &p.key("radius_m"), Rule::Positive);
@@ -191,5 +170,69 @@ impl Checker<'_> {
     fn req_point(&mut self, v: Option<[f64; 2]>, key: &KeyPath) -> Option<DVec2> {
         let v = self.required(v, key)?;
         self.point(v, key)
+    }
+}
+
+/// The value of `avoidance.planner`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum PlannerKind {
+    Exact,
+    Paper,
+}
+
+impl Keyed for PlannerKind {
+    const WHAT: &'static str = "planner";
+    const ALL: &'static [Self] = &[Self::Exact, Self::Paper];
+
+    fn key(self) -> &'static str {
+        match self {
+            Self::Exact => "exact",
+            Self::Paper => "paper",
+        }
+    }
+}
+
+impl PlannerKind {
+    /// The planner, the paper's with its default configuration.
+    fn planner(self) -> Planner {
+        match self {
+            Self::Exact => Planner::Exact,
+            Self::Paper => Planner::Paper(PaperConfig::default()),
+        }
+    }
+}
+
+/// The value of `obstacles[].shape`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Shape {
+    Circle,
+    Polygon,
+    Rectangle,
+    Capsule,
+}
+
+impl Keyed for Shape {
+    const WHAT: &'static str = "obstacle shape";
+    const ALL: &'static [Self] = &[Self::Circle, Self::Polygon, Self::Rectangle, Self::Capsule];
+
+    fn key(self) -> &'static str {
+        match self {
+            Self::Circle => "circle",
+            Self::Polygon => "polygon",
+            Self::Rectangle => "rectangle",
+            Self::Capsule => "capsule",
+        }
+    }
+}
+
+impl Shape {
+    /// The keys of an obstacle of this shape, besides `shape` and `appears_at_s`.
+    fn keys(self) -> &'static [&'static str] {
+        match self {
+            Self::Circle => &["center_m", "radius_m"],
+            Self::Polygon => &["vertices_m"],
+            Self::Rectangle => &["center_m", "half_extents_m", "rotation_deg"],
+            Self::Capsule => &["from_m", "to_m", "radius_m"],
+        }
     }
 }

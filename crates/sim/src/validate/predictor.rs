@@ -11,10 +11,12 @@ use standoff_targets::{RoadMotion, RoadNetwork};
 
 use super::{Checker, Rule};
 use crate::file::PredictorFile;
+use crate::keyed::Keyed;
 use crate::limits;
 use crate::locate::KeyPath;
 use crate::scenario::{
-    ParticleMotion, Prediction, PredictorSettings, SimSettings, Target, TargetSpec, UavConfig,
+    ParticleMotion, Prediction, PredictorSettings, SimSettings, Target, TargetModelKind,
+    TargetSpec, UavConfig,
 };
 
 impl Checker<'_> {
@@ -65,21 +67,11 @@ impl Checker<'_> {
             Rule::NonNegative,
             1.0,
         );
-        let reach_key = p.key("reachable_model");
-        let reachable = match f.reachable_model.as_deref() {
-            None | Some("heading-then-move") => Some(ReachableModel::HeadingThenMove),
-            Some("constant-turn-rate") => Some(ReachableModel::ConstantTurnRate),
-            Some(other) => {
-                self.problem(
-                    &reach_key,
-                    format!(
-                        "unknown reachable model {other:?}, expected \"heading-then-move\" \
-                         or \"constant-turn-rate\""
-                    ),
-                );
-                None
-            }
-        };
+        let reachable = self.keyed_or(
+            f.reachable_model.as_deref(),
+            &p.key("reachable_model"),
+            ReachableModel::default(),
+        );
         let target = target?;
         let motion = self.particle_motion(&f, p, &target.spec);
         if let (Some(n), Some(sim), Some(uavs)) = (particles, sim, uavs) {
@@ -197,29 +189,25 @@ impl Checker<'_> {
             } => Some(Particles::Road(network, *motion)),
             _ => None,
         };
-        let road = match f.motion.as_deref() {
+        let motion = match f.motion.as_deref() {
+            None => None,
+            Some(k) => Some(self.keyed::<MotionKind>(k, &key)?),
+        };
+        let road = match motion {
             None => on_roads,
-            Some("road") if on_roads.is_some() => on_roads,
-            Some("road") => {
+            Some(MotionKind::Road) if on_roads.is_some() => on_roads,
+            Some(MotionKind::Road) => {
                 self.problem(
                     &key,
                     format!(
-                        "\"road\" particles need a road target, the target model is {:?}",
+                        "{:?} particles need a road target, the target model is {:?}",
+                        MotionKind::Road.key(),
                         target.model_key()
                     ),
                 );
                 return None;
             }
-            Some("free-space") => None,
-            Some(other) => {
-                self.problem(
-                    &key,
-                    format!(
-                        "unknown particle motion {other:?}, expected \"road\" or \"free-space\""
-                    ),
-                );
-                return None;
-            }
+            Some(MotionKind::FreeSpace) => None,
         };
         let noise_key = p.key("accel_noise_m_s_per_sqrt_s");
         let vmax_key = p.key("speed_max_m_s");
@@ -248,14 +236,15 @@ impl Checker<'_> {
             } => (Some(*accel_noise_m_s_per_sqrt_s), Some(*speed_max_m_s)),
             _ => (None, None),
         };
+        let missing = format!(
+            "missing required key (free-space particles need it unless the target is {:?})",
+            TargetModelKind::Ncv.key()
+        );
         let noise = match (f.accel_noise_m_s_per_sqrt_s, noise_default) {
             (Some(v), _) => self.check(v, &noise_key, Rule::NonNegative),
             (None, Some(d)) => Some(d),
             (None, None) => {
-                self.problem(
-                    &noise_key,
-                    "missing required key (free-space particles need it unless the target is \"ncv\")",
-                );
+                self.problem(&noise_key, missing.clone());
                 None
             }
         };
@@ -263,10 +252,7 @@ impl Checker<'_> {
             (Some(v), _) => self.check(v, &vmax_key, Rule::Positive),
             (None, Some(d)) => Some(d),
             (None, None) => {
-                self.problem(
-                    &vmax_key,
-                    "missing required key (free-space particles need it unless the target is \"ncv\")",
-                );
+                self.problem(&vmax_key, missing.clone());
                 None
             }
         };
@@ -276,6 +262,25 @@ impl Checker<'_> {
                 self.problem(p, e.to_string());
                 None
             }
+        }
+    }
+}
+
+/// The value of `predictor.motion`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum MotionKind {
+    Road,
+    FreeSpace,
+}
+
+impl Keyed for MotionKind {
+    const WHAT: &'static str = "particle motion";
+    const ALL: &'static [Self] = &[Self::Road, Self::FreeSpace];
+
+    fn key(self) -> &'static str {
+        match self {
+            Self::Road => "road",
+            Self::FreeSpace => "free-space",
         }
     }
 }

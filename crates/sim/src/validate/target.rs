@@ -10,7 +10,7 @@ use super::{Checker, Limited, Rule, read_limited, show};
 use crate::file::TargetFile;
 use crate::limits;
 use crate::locate::KeyPath;
-use crate::scenario::{Target, TargetSpec};
+use crate::scenario::{Target, TargetModelKind, TargetSpec};
 use crate::targets::TargetPrototype;
 
 impl Checker<'_> {
@@ -21,58 +21,27 @@ impl Checker<'_> {
         scenario_path: &Path,
     ) -> Option<Target> {
         let model_key = p.key("model");
-        let model = self.required(t.model.clone(), &model_key)?;
-        let allowed: &[&str] = match model.as_str() {
-            "stationary" => &["position_m"],
-            "constant-velocity" => &["position_m", "speed_m_s", "heading_deg"],
-            "ncv" => &[
-                "position_m",
-                "speed_m_s",
-                "heading_deg",
-                "speed_max_m_s",
-                "accel_noise_m_s_per_sqrt_s",
-            ],
-            "speed-waypoints" => &["points_m", "speeds_m_s"],
-            "timed-waypoints" => &["points_m", "times_s"],
-            "road" => &[
-                "map",
-                "map_reference_lon_lat_deg",
-                "position_m",
-                "speed_min_m_s",
-                "speed_max_m_s",
-                "speed_noise_std_m_s",
-                "u_turn_probability",
-            ],
-            other => {
-                self.problem(
-                    &model_key,
-                    format!(
-                        "unknown target model {other:?}, expected one of \"stationary\", \
-                         \"constant-velocity\", \"ncv\", \"speed-waypoints\", \
-                         \"timed-waypoints\", \"road\""
-                    ),
-                );
-                return None;
-            }
-        };
+        let name = self.required(t.model.clone(), &model_key)?;
+        let model: TargetModelKind = self.keyed(&name, &model_key)?;
+        let allowed = model_keys(model);
         let mut stray = false;
         for key in present_target_keys(&t) {
             if !allowed.contains(&key) {
                 self.problem(
                     &p.key(key),
                     format!(
-                        "is not a key of target model {model:?} (its keys: {})",
+                        "is not a key of target model {name:?} (its keys: {})",
                         allowed.join(", ")
                     ),
                 );
                 stray = true;
             }
         }
-        let spec = match model.as_str() {
-            "stationary" => self
+        let spec = match model {
+            TargetModelKind::Stationary => self
                 .target_pos(&t, p)
                 .map(|pos| TargetSpec::Stationary { pos }),
-            "constant-velocity" => {
+            TargetModelKind::ConstantVelocity => {
                 let pos = self.target_pos(&t, p);
                 let speed = self.num(t.speed_m_s, &p.key("speed_m_s"), Rule::NonNegative);
                 let heading = self.num(t.heading_deg, &p.key("heading_deg"), Rule::Finite);
@@ -82,7 +51,7 @@ impl Checker<'_> {
                     heading_rad: heading?.to_radians(),
                 })
             }
-            "ncv" => {
+            TargetModelKind::Ncv => {
                 let pos = self.target_pos(&t, p);
                 let speed = self.num(t.speed_m_s, &p.key("speed_m_s"), Rule::NonNegative);
                 let heading = self.num(t.heading_deg, &p.key("heading_deg"), Rule::Finite);
@@ -110,7 +79,7 @@ impl Checker<'_> {
                     accel_noise_m_s_per_sqrt_s: noise?,
                 })
             }
-            "speed-waypoints" => {
+            TargetModelKind::SpeedWaypoints => {
                 let points = self.waypoints(t.points_m.clone(), &p.key("points_m"));
                 let key = p.key("speeds_m_s");
                 let speeds = self.required(t.speeds_m_s.clone(), &key);
@@ -133,7 +102,7 @@ impl Checker<'_> {
                     speeds_m_s: speeds,
                 })
             }
-            "timed-waypoints" => {
+            TargetModelKind::TimedWaypoints => {
                 let points = self.waypoints(t.points_m.clone(), &p.key("points_m"));
                 let key = p.key("times_s");
                 let times = self.required(t.times_s.clone(), &key);
@@ -166,7 +135,7 @@ impl Checker<'_> {
                     times_s: times,
                 })
             }
-            _ => self.road(&t, p, scenario_path),
+            TargetModelKind::Road => self.road(&t, p, scenario_path),
         };
         if stray {
             return None;
@@ -348,6 +317,32 @@ impl Checker<'_> {
                 None
             }
         }
+    }
+}
+
+/// The keys of `[target]` that `model` takes, besides `model`.
+fn model_keys(model: TargetModelKind) -> &'static [&'static str] {
+    match model {
+        TargetModelKind::Stationary => &["position_m"],
+        TargetModelKind::ConstantVelocity => &["position_m", "speed_m_s", "heading_deg"],
+        TargetModelKind::Ncv => &[
+            "position_m",
+            "speed_m_s",
+            "heading_deg",
+            "speed_max_m_s",
+            "accel_noise_m_s_per_sqrt_s",
+        ],
+        TargetModelKind::SpeedWaypoints => &["points_m", "speeds_m_s"],
+        TargetModelKind::TimedWaypoints => &["points_m", "times_s"],
+        TargetModelKind::Road => &[
+            "map",
+            "map_reference_lon_lat_deg",
+            "position_m",
+            "speed_min_m_s",
+            "speed_max_m_s",
+            "speed_noise_std_m_s",
+            "u_turn_probability",
+        ],
     }
 }
 

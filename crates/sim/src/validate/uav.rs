@@ -79,28 +79,14 @@ impl Checker<'_> {
         let name = u.name.unwrap_or_else(|| format!("uav{index}"));
         let name_ok = self.check_name(&name, &name_key);
         let law_key = p.key("law");
-        let law = self.required(u.law, &law_key).and_then(|l| {
-            let law = LawKind::from_key(&l);
-            if law.is_none() {
-                self.problem(
-                    &law_key,
-                    format!("unknown law {l:?}, expected one of \"lvfg\", \"tvfg\", \"tlvfg\", \"tlvfg-plus\""),
-                );
-            }
-            law
-        });
-        let dir_key = p.key("direction");
-        let direction = match u.direction.as_deref() {
-            None | Some("ccw") => Some(OrbitDirection::Ccw),
-            Some("cw") => Some(OrbitDirection::Cw),
-            Some(other) => {
-                self.problem(
-                    &dir_key,
-                    format!("unknown direction {other:?}, expected \"ccw\" or \"cw\""),
-                );
-                None
-            }
-        };
+        let law = self
+            .required(u.law, &law_key)
+            .and_then(|l| self.keyed::<LawKind>(&l, &law_key));
+        let direction = self.keyed_or(
+            u.direction.as_deref(),
+            &p.key("direction"),
+            OrbitDirection::default(),
+        );
         let orbit_key = p.key("infeasible_orbit");
         let infeasible_orbit = match u.infeasible_orbit.as_deref() {
             None => Some(InfeasibleOrbit::default()),
@@ -108,21 +94,13 @@ impl Checker<'_> {
                 self.problem(
                     &orbit_key,
                     format!(
-                        "{key:?} is for law \"tlvfg-plus\" only; remove the key or change the law"
+                        "{key:?} is for law {:?} only; remove the key or change the law",
+                        LawKind::TLvfgPlus.key()
                     ),
                 );
                 None
             }
-            Some(key) => {
-                let choice = InfeasibleOrbit::from_key(key);
-                if choice.is_none() {
-                    self.problem(
-                        &orbit_key,
-                        format!("unknown choice {key:?}, expected \"receding-horizon\", \"turn-limited\" or \"adapt-radius\""),
-                    );
-                }
-                choice
-            }
+            Some(key) => self.keyed(key, &orbit_key),
         };
         let pos_key = p.key("position_m");
         let pos = self

@@ -2,6 +2,8 @@
 
 use std::path::Path;
 
+use standoff_sim::Keyed;
+
 use crate::common::{BASE, errors};
 
 /// `BASE` with `from` replaced by `to` (which must occur).
