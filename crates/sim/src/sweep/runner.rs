@@ -1,5 +1,6 @@
 //! [`run_sweep`]: the runs of one shard in parallel, collected in run order.
 
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
 
 use super::columns::run_cells;
@@ -9,14 +10,16 @@ use super::results::{RunRow, SweepResults};
 use super::shard::Shard;
 use crate::run;
 
-/// Runs the runs of `shard` in parallel (rayon's global pool) and collects them in run
-/// order, calling `on_run_done` after each run (from any thread). The result does not
-/// depend on the number of threads.
+/// Runs the runs of `shard` in parallel (rayon's global pool; one after the other without
+/// the `parallel` feature) and collects them in run order, calling `on_run_done` after each
+/// run (from any thread). The result does not depend on the number of threads.
 pub fn run_sweep(plan: &SweepPlan, shard: Shard, on_run_done: &(dyn Fn() + Sync)) -> SweepResults {
     let n_seeds = plan.seeds.len();
     let total = plan.total_runs();
-    let rows: Vec<RunRow> = (0..shard.run_count(total))
-        .into_par_iter()
+    let indices = 0..shard.run_count(total);
+    #[cfg(feature = "parallel")]
+    let indices = indices.into_par_iter();
+    let rows: Vec<RunRow> = indices
         .map(|j| {
             let r = shard.run(j);
             let point = r / n_seeds;

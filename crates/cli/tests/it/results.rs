@@ -1,15 +1,14 @@
 //! The Done-when claims of issue 4, measured with `standoff run --json` on scenarios/, and
 //! the measured tables of docs/results.md (regenerate them with
-//! `STANDOFF_UPDATE_RESULTS=1 cargo test -p standoff --test it results`; without the
+//! `STANDOFF_UPDATE_RESULTS=1 cargo test -p standoff-cli --test it results`; without the
 //! variable the test fails when the document differs from what the code measures now).
 
 use std::fs;
-use std::path::Path;
 
 use glam::DVec2;
 
 use serde_json::Value;
-use standoff::guidance::{asb_bound_tlvfg, asb_lvfg};
+use standoff_guidance::{asb_bound_tlvfg, asb_lvfg};
 
 use crate::helpers::{
     arg, code, metric, numbers, repo, run_json, scenario_files, standoff, stderr, uav_blocks,
@@ -75,8 +74,8 @@ fn needed_turn_rate_deg_s(
 /// steady-state window, where `asb_m` and `standoff_rms_m` are measured ("n/a" when the
 /// wind triangle has no solution).
 fn needed_turn_rate(file: &str, i: usize) -> String {
-    let scenario = standoff::sim::load_scenario(Path::new(file)).unwrap();
-    let result = standoff::sim::run(&scenario);
+    let scenario = standoff_sim::load_scenario(&repo().join(file)).unwrap();
+    let result = standoff_sim::run(&scenario);
     let uav = &scenario.uavs()[i];
     let from_s = scenario.metrics().steady_state_from_s;
     let mut vels: Vec<DVec2> = result

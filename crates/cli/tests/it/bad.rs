@@ -1,9 +1,12 @@
-//! Bad scenario files (tests/bad/*.toml): each exits 2 with its expected message, writes no
+//! Bad scenario files (crates/cli/tests/bad/*.toml): each exits 2 with its expected message, writes no
 //! file and never panics; every file of the folder has an expectation here.
 
 use std::path::Path;
 
 use crate::helpers::{arg, code, repo, standoff, stderr, stdout};
+
+/// The bad files' folder, relative to the repository root (the tests' working folder).
+const BAD: &str = "crates/cli/tests/bad";
 
 /// (file, texts the error message must contain). Line numbers are those of the files.
 const EXPECTED: &[(&str, &[&str])] = &[
@@ -99,7 +102,7 @@ const EXPECTED: &[(&str, &[&str])] = &[
 
 #[test]
 fn every_bad_file_has_an_expectation() {
-    let mut files: Vec<String> = std::fs::read_dir(repo().join("tests/bad"))
+    let mut files: Vec<String> = std::fs::read_dir(repo().join(BAD))
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .filter(|n| n.ends_with(".toml"))
@@ -112,7 +115,7 @@ fn every_bad_file_has_an_expectation() {
 #[test]
 fn bad_files_exit_2_with_their_message_and_write_nothing() {
     for (file, texts) in EXPECTED {
-        let rel = format!("tests/bad/{file}");
+        let rel = format!("{BAD}/{file}");
         let out_dir = tempfile::tempdir().unwrap();
         let out_path = out_dir.path().join("out");
         for args in [
@@ -130,7 +133,7 @@ fn bad_files_exit_2_with_their_message_and_write_nothing() {
             let err = stderr(&out);
             assert_eq!(code(&out), Some(2), "{file} {argv:?}: {err}");
             assert!(
-                err.starts_with(&format!("error: tests/bad/{file}: ")),
+                err.starts_with(&format!("error: {BAD}/{file}: ")),
                 "{file}: {err}"
             );
             for t in *texts {

@@ -29,7 +29,7 @@ fn round(x: f64, decimals: i32) -> f64 {
 
 /// About `n` evenly spaced samples (always the first and the last), one line each:
 /// `t_s | target x y | uav0 x y heading_deg | ...`, positions to 0.01 m, headings 0.1 deg.
-fn downsample(trajectory: &standoff::sim::Trajectory, n: usize) -> Vec<String> {
+fn downsample(trajectory: &standoff_sim::Trajectory, n: usize) -> Vec<String> {
     let len = trajectory.len();
     if len == 0 {
         return vec![];
@@ -63,15 +63,12 @@ fn downsample(trajectory: &standoff::sim::Trajectory, n: usize) -> Vec<String> {
 
 #[test]
 fn every_scenario_runs_and_matches_its_snapshot() {
-    insta::glob!("../../scenarios", "*.toml", |path| {
-        // A path relative to the repository keeps machine paths out of the snapshots.
-        let rel = path
-            .strip_prefix(env!("CARGO_MANIFEST_DIR"))
-            .unwrap_or(path);
-        let scenario = standoff::sim::load_scenario(rel)
-            .unwrap_or_else(|e| panic!("{} does not load:\n{e}", rel.display()));
-        let result = standoff::sim::run(&scenario);
-        let summary: Value = serde_json::from_str(&standoff::sim::summary_json(&result)).unwrap();
+    insta::glob!("../../../../scenarios", "*.toml", |path| {
+        // The summary holds no path, so loading from the absolute path changes nothing.
+        let scenario = standoff_sim::load_scenario(path)
+            .unwrap_or_else(|e| panic!("{} does not load:\n{e}", path.display()));
+        let result = standoff_sim::run(&scenario);
+        let summary: Value = serde_json::from_str(&standoff_sim::summary_json(&result)).unwrap();
         let snap = json!({
             "summary": round_json(&summary, 3),
             "trajectory": downsample(&result.trajectory, 20),

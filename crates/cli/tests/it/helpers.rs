@@ -5,9 +5,10 @@ use std::process::{Command, Output};
 
 use serde_json::Value;
 
-/// The repository root (the root package's manifest folder).
+/// The repository root (two folders above this package's manifest, crates/cli).
 pub fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+    let cli = Path::new(env!("CARGO_MANIFEST_DIR"));
+    cli.ancestors().nth(2).unwrap_or(cli).to_path_buf()
 }
 
 /// Runs the `standoff` binary with `args` from the repository root.

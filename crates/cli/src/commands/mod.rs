@@ -1,6 +1,8 @@
-//! The subcommands: `run`, `validate`, `figures`.
+//! The subcommands: `run`, `validate`, `sweep` and `sweep-merge` (`figures` is its own
+//! module tree).
 
 pub mod run;
+pub mod sweep;
 pub mod validate;
 
 use std::path::Path;

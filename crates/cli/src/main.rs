@@ -12,7 +12,6 @@ mod figures;
 mod output;
 mod plot;
 mod simplot;
-mod sweep_cmd;
 
 use std::process::ExitCode;
 
@@ -53,7 +52,7 @@ fn dispatch(cli: &Cli) -> Result<(), CliError> {
         Command::Run(args) => commands::run::run(args),
         Command::Validate(args) => commands::validate::validate(args),
         Command::Figures(args) => figures::figures(args),
-        Command::Sweep(args) => sweep_cmd::sweep(args),
-        Command::SweepMerge(args) => sweep_cmd::sweep_merge(args),
+        Command::Sweep(args) => commands::sweep::sweep(args),
+        Command::SweepMerge(args) => commands::sweep::sweep_merge(args),
     }
 }

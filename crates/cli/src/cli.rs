@@ -42,9 +42,9 @@ pub enum Command {
     /// Regenerate the paper's figures (SVG + CSV of the plotted data per figure).
     Figures(FiguresArgs),
     /// Run a Monte Carlo campaign: every grid point x seed of the scenario's [sweep] table.
-    Sweep(crate::sweep_cmd::SweepArgs),
+    Sweep(crate::commands::sweep::SweepArgs),
     /// Join the output folders of `standoff sweep --shard` runs into one campaign.
-    SweepMerge(crate::sweep_cmd::SweepMergeArgs),
+    SweepMerge(crate::commands::sweep::SweepMergeArgs),
 }
 
 /// Arguments of `standoff run`.

@@ -6,7 +6,7 @@ use std::fs;
 use std::path::Path;
 
 use serde_json::Value;
-use standoff::guidance::{asb_bound_tlvfg, asb_lvfg};
+use standoff_guidance::{asb_bound_tlvfg, asb_lvfg};
 
 use crate::helpers::{arg, code, scenario_files, standoff, standoff_env, stderr, stdout};
 
@@ -59,9 +59,9 @@ fn num(row: &HashMap<String, String>, key: &str) -> f64 {
 
 /// Runs a scenario text through the library and returns UAV 0's metrics.
 fn library_metrics(text: &str) -> Value {
-    let scenario = standoff::sim::parse_scenario(text, Path::new("test.toml")).unwrap();
-    let result = standoff::sim::run(&scenario);
-    let v: Value = serde_json::from_str(&standoff::sim::summary_json(&result)).unwrap();
+    let scenario = standoff_sim::parse_scenario(text, Path::new("test.toml")).unwrap();
+    let result = standoff_sim::run(&scenario);
+    let v: Value = serde_json::from_str(&standoff_sim::summary_json(&result)).unwrap();
     v["uavs"][0]["metrics"].clone()
 }
 
