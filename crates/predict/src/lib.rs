@@ -85,6 +85,7 @@ pub mod destination;
 pub mod detection;
 pub mod error;
 pub mod motion;
+mod particles;
 pub mod predictor;
 pub mod reachable;
 pub mod resample;

@@ -35,13 +35,12 @@
 use std::sync::Arc;
 
 use glam::DVec2;
-use rand::Rng;
-use rand_distr::StandardNormal;
 use rand_pcg::Pcg64;
 use standoff_targets::{RoadMotion, RoadNetwork, RoadPosition};
 
 use crate::error::{PredictError, finite, non_negative, positive};
 use crate::motion::FreeSpaceMotion;
+use crate::particles::{FreeParticles, Particles, RoadParticles, Sums, gather};
 use crate::resample::{effective_sample_size, ess_of_sums, systematic_resample_into};
 use crate::sensor::{Observation, SensorModel};
 
@@ -121,24 +120,46 @@ pub struct Estimate {
     pub ess: f64,
 }
 
-#[derive(Debug)]
+/// The particles of a predictor: free-space or road particles, each kind with its own
+/// motion state.
+#[derive(Debug, Clone)]
 enum Kind {
-    Free {
-        motion: FreeSpaceMotion,
-        vel: Vec<DVec2>,
-        scratch_vel: Vec<DVec2>,
-    },
-    Road {
-        network: Arc<RoadNetwork>,
-        motion: RoadMotion,
-        lanes: Vec<RoadPosition>,
-        /// Base speed of each particle, drawn once (as `RoadWalker` does), m/s.
-        base_speed: Vec<f64>,
-        /// Speed actually driven in the last step, m/s.
-        speed: Vec<f64>,
-        scratch_lanes: Vec<RoadPosition>,
-        scratch_speed: Vec<f64>,
-    },
+    Free(FreeParticles),
+    Road(RoadParticles),
+}
+
+impl Kind {
+    fn particles(&self) -> &dyn Particles {
+        match self {
+            Self::Free(p) => p,
+            Self::Road(p) => p,
+        }
+    }
+
+    fn particles_mut(&mut self) -> &mut dyn Particles {
+        match self {
+            Self::Free(p) => p,
+            Self::Road(p) => p,
+        }
+    }
+
+    /// The road particles, if these are.
+    fn road(&self) -> Option<&RoadParticles> {
+        match self {
+            Self::Road(p) => Some(p),
+            Self::Free(_) => None,
+        }
+    }
+
+    /// The particle state of `source` into the buffers `self` has; its scratch buffers
+    /// stay as they are.
+    fn copy_from(&mut self, source: &Self) {
+        match (self, source) {
+            (Self::Free(p), Self::Free(src)) => p.copy_from(src),
+            (Self::Road(p), Self::Road(src)) => p.copy_from(src),
+            (this, source) => *this = source.clone(),
+        }
+    }
 }
 
 /// A particle approximation of the target's predicted state (section 3.3): positions,
@@ -183,83 +204,6 @@ pub struct ParticlePredictor {
     ess_cache: Option<f64>,
 }
 
-impl Clone for Kind {
-    fn clone(&self) -> Self {
-        match self {
-            Kind::Free {
-                motion,
-                vel,
-                scratch_vel,
-            } => Kind::Free {
-                motion: *motion,
-                vel: vel.clone(),
-                scratch_vel: scratch_vel.clone(),
-            },
-            Kind::Road {
-                network,
-                motion,
-                lanes,
-                base_speed,
-                speed,
-                scratch_lanes,
-                scratch_speed,
-            } => Kind::Road {
-                network: Arc::clone(network),
-                motion: *motion,
-                lanes: lanes.clone(),
-                base_speed: base_speed.clone(),
-                speed: speed.clone(),
-                scratch_lanes: scratch_lanes.clone(),
-                scratch_speed: scratch_speed.clone(),
-            },
-        }
-    }
-
-    /// The particle state into the buffers `self` has; its scratch buffers stay as they are.
-    fn clone_from(&mut self, source: &Self) {
-        match (self, source) {
-            (
-                Kind::Free { motion, vel, .. },
-                Kind::Free {
-                    motion: src_motion,
-                    vel: src_vel,
-                    ..
-                },
-            ) => {
-                *motion = *src_motion;
-                vel.clone_from(src_vel);
-            }
-            (
-                Kind::Road {
-                    network,
-                    motion,
-                    lanes,
-                    base_speed,
-                    speed,
-                    ..
-                },
-                Kind::Road {
-                    network: src_network,
-                    motion: src_motion,
-                    lanes: src_lanes,
-                    base_speed: src_base_speed,
-                    speed: src_speed,
-                    ..
-                },
-            ) => {
-                if !Arc::ptr_eq(network, src_network) {
-                    *network = Arc::clone(src_network);
-                }
-                *motion = *src_motion;
-                lanes.clone_from(src_lanes);
-                base_speed.clone_from(src_base_speed);
-                speed.clone_from(src_speed);
-            }
-            (this, source) => *this = source.clone(),
-        }
-    }
-}
-
 impl Clone for ParticlePredictor {
     fn clone(&self) -> Self {
         Self {
@@ -277,7 +221,7 @@ impl Clone for ParticlePredictor {
     /// As `*self = source.clone()`, but into the buffers `self` already has, and without
     /// copying the scratch buffers (their contents never matter outside a resample).
     fn clone_from(&mut self, source: &Self) {
-        self.kind.clone_from(&source.kind);
+        self.kind.copy_from(&source.kind);
         self.pos.clone_from(&source.pos);
         self.weights.clone_from(&source.weights);
         self.prior = source.prior;
@@ -299,21 +243,6 @@ fn validate(prior: &TargetPrior, config: &PredictorConfig) -> Result<(), Predict
     Ok(())
 }
 
-/// Entries of the lane-direction cache of [`ParticlePredictor::estimate`].
-const DIRECTION_CACHE: usize = 32;
-
-/// Replaces `v` by `v[idx[k]]`, using `scratch` as the second buffer.
-fn gather<T: Copy>(v: &mut Vec<T>, scratch: &mut Vec<T>, idx: &[usize]) {
-    scratch.clear();
-    scratch.extend(idx.iter().map(|&i| v[i]));
-    std::mem::swap(v, scratch);
-}
-
-/// A standard normal 2-vector.
-fn normal2(rng: &mut Pcg64) -> DVec2 {
-    DVec2::new(rng.sample(StandardNormal), rng.sample(StandardNormal))
-}
-
 impl ParticlePredictor {
     /// Free-space (nearly-constant-velocity) particles drawn from the prior: positions
     /// `pos + N(0, pos_std^2 I)`, velocities `vel + N(0, vel_std^2 I)` scaled back to the
@@ -330,12 +259,7 @@ impl ParticlePredictor {
     ) -> Result<Self, PredictError> {
         validate(prior, config)?;
         let motion = FreeSpaceMotion::new(motion.accel_noise_m_s_per_sqrt_s, motion.speed_max_m_s)?;
-        let n = config.particle_count;
-        let kind = Kind::Free {
-            motion,
-            vel: vec![DVec2::ZERO; n],
-            scratch_vel: Vec::new(),
-        };
+        let kind = Kind::Free(FreeParticles::new(motion, config.particle_count));
         Ok(Self::drawn(kind, prior, config, rng))
     }
 
@@ -362,17 +286,13 @@ impl ParticlePredictor {
     ) -> Result<Self, PredictError> {
         validate(prior, config)?;
         motion.validate()?;
-        let n = config.particle_count;
         let start = network.closest(prior.pos);
-        let kind = Kind::Road {
+        let kind = Kind::Road(RoadParticles::new(
             network,
             motion,
-            lanes: vec![start; n],
-            base_speed: vec![0.0; n],
-            speed: vec![0.0; n],
-            scratch_lanes: Vec::new(),
-            scratch_speed: Vec::new(),
-        };
+            start,
+            config.particle_count,
+        ));
         Ok(Self::drawn(kind, prior, config, rng))
     }
 
@@ -419,50 +339,9 @@ impl ParticlePredictor {
     fn redraw(&mut self, center: DVec2, std_m: f64, vel: DVec2, rng: &mut Pcg64) {
         let n = self.pos.len();
         let vel_std = self.prior.vel_std_m_s;
-        match &mut self.kind {
-            Kind::Free { motion, vel: v, .. } => {
-                for (p, v) in self.pos.iter_mut().zip(v.iter_mut()) {
-                    *p = center + std_m * normal2(rng);
-                    let draw = if vel_std > 0.0 {
-                        vel + vel_std * normal2(rng)
-                    } else {
-                        vel
-                    };
-                    *v = motion.clamp_speed(draw);
-                }
-            }
-            Kind::Road {
-                network,
-                motion,
-                lanes,
-                base_speed,
-                speed,
-                ..
-            } => {
-                let dir = if vel.length_squared() > 0.0 && vel.is_finite() {
-                    Some(vel)
-                } else {
-                    None
-                };
-                for i in 0..n {
-                    let p = center + std_m * normal2(rng);
-                    let lane = match dir {
-                        Some(d) => network.closest_towards(p, d),
-                        None => {
-                            let lane = network.closest(p);
-                            match network.reverse(&lane) {
-                                Some(rev) if rng.random::<bool>() => rev,
-                                _ => lane,
-                            }
-                        }
-                    };
-                    lanes[i] = lane;
-                    base_speed[i] = motion.sample_base_speed(rng);
-                    speed[i] = base_speed[i];
-                    self.pos[i] = network.point(&lane);
-                }
-            }
-        }
+        self.kind
+            .particles_mut()
+            .redraw(&mut self.pos, center, std_m, vel, vel_std, rng);
         self.weights.fill(1.0 / n as f64);
         self.ess_cache = None;
     }
@@ -489,18 +368,12 @@ impl ParticlePredictor {
 
     /// Road positions of road particles (`None` for free-space particles).
     pub fn road_positions(&self) -> Option<&[RoadPosition]> {
-        match &self.kind {
-            Kind::Road { lanes, .. } => Some(lanes),
-            Kind::Free { .. } => None,
-        }
+        self.kind.road().map(RoadParticles::lanes)
     }
 
     /// The road network of road particles (`None` for free-space particles).
     pub fn road_network(&self) -> Option<&RoadNetwork> {
-        match &self.kind {
-            Kind::Road { network, .. } => Some(network),
-            Kind::Free { .. } => None,
-        }
+        self.kind.road().map(RoadParticles::network)
     }
 
     /// The configuration in use.
@@ -520,31 +393,7 @@ impl ParticlePredictor {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return;
         }
-        match &mut self.kind {
-            Kind::Free { motion, vel, .. } => {
-                let std = motion.accel_std(dt_s);
-                for (p, v) in self.pos.iter_mut().zip(vel.iter_mut()) {
-                    motion.step(p, v, dt_s, std, rng);
-                }
-            }
-            Kind::Road {
-                network,
-                motion,
-                lanes,
-                base_speed,
-                speed,
-                ..
-            } => {
-                let inv_dt = 1.0 / dt_s;
-                for i in 0..self.pos.len() {
-                    let s = motion.sample_step_speed(base_speed[i], rng);
-                    let driven =
-                        network.advance(&mut lanes[i], s * dt_s, motion.u_turn_probability, rng);
-                    speed[i] = driven * inv_dt;
-                    self.pos[i] = network.point(&lanes[i]);
-                }
-            }
-        }
+        self.kind.particles_mut().predict(&mut self.pos, dt_s, rng);
     }
 
     /// Applies one sensor look from `uav_pos` (see the [module docs](self) for the
@@ -567,21 +416,6 @@ impl ParticlePredictor {
         }
     }
 
-    /// The velocity a re-initialisation redraws with, given the failed cloud's mean
-    /// velocity: in free space that mean (its speed matters; the prior's velocity noise
-    /// spreads it), on roads none, so each particle takes either lane direction with
-    /// probability 1/2. A re-initialisation means the cloud's hypothesis failed, and on a
-    /// road its direction is what fails after an unseen U-turn or an acute branch: redrawn
-    /// along it, every particle drives away from the target, the next detection is
-    /// outside the gate again, and the filter stays locked on the wrong direction
-    /// (docs/results.md, Figure 14, Kouvola seed 17).
-    fn reinitialisation_vel(&self, cloud_vel: DVec2) -> DVec2 {
-        match self.kind {
-            Kind::Free { .. } => cloud_vel,
-            Kind::Road { .. } => DVec2::ZERO,
-        }
-    }
-
     fn update_detection(
         &mut self,
         sensor: &SensorModel,
@@ -601,7 +435,10 @@ impl ParticlePredictor {
             }
         }
         if !z.is_finite() || best.is_nan() || best > gate2 {
-            let vel = self.reinitialisation_vel(self.estimate().mean_vel);
+            let vel = self
+                .kind
+                .particles()
+                .reinitialisation_vel(self.estimate().mean_vel);
             let center = if z.is_finite() {
                 z
             } else {
@@ -678,7 +515,7 @@ impl ParticlePredictor {
         }
         let before = self.estimate();
         let std = before.spread_m + sensor.fov_radius_m;
-        let vel = self.reinitialisation_vel(before.mean_vel);
+        let vel = self.kind.particles().reinitialisation_vel(before.mean_vel);
         self.redraw(before.mean, std, vel, rng);
         let total = self.weight_after_miss(sensor, uav_pos);
         if usable(total) {
@@ -716,23 +553,7 @@ impl ParticlePredictor {
         let mut idx = std::mem::take(&mut self.scratch_idx);
         systematic_resample_into(&self.weights, n, rng, &mut idx);
         gather(&mut self.pos, &mut self.scratch_pos, &idx);
-        match &mut self.kind {
-            Kind::Free {
-                vel, scratch_vel, ..
-            } => gather(vel, scratch_vel, &idx),
-            Kind::Road {
-                lanes,
-                base_speed,
-                speed,
-                scratch_lanes,
-                scratch_speed,
-                ..
-            } => {
-                gather(lanes, scratch_lanes, &idx);
-                gather(base_speed, scratch_speed, &idx);
-                gather(speed, scratch_speed, &idx);
-            }
-        }
+        self.kind.particles_mut().gather(&idx);
         self.weights.fill(1.0 / n as f64);
         self.ess_cache = None;
         self.scratch_idx = idx;
@@ -753,46 +574,15 @@ impl ParticlePredictor {
     /// Weighted mean position and velocity, spread (weighted RMS distance from the mean)
     /// and effective sample size.
     pub fn estimate(&self) -> Estimate {
-        // One pass, relative to the first particle (keeps the variance free of cancellation
-        // far from the origin).
-        let origin = self.pos.first().copied().unwrap_or(DVec2::ZERO);
-        let (mut sum_w, mut sum_w2, mut sum_d, mut sum_d2) = (0.0, 0.0, DVec2::ZERO, 0.0);
-        let mut add = |p: DVec2, w: f64| {
-            let d = p - origin;
-            sum_w += w;
-            sum_w2 += w * w;
-            sum_d += w * d;
-            sum_d2 += w * d.length_squared();
-        };
-        // Velocity sums in the same pass (each sum still adds in index order).
-        let mut mean_vel = DVec2::ZERO;
-        match &self.kind {
-            Kind::Free { vel, .. } => {
-                for ((&p, &w), &v) in self.pos.iter().zip(&self.weights).zip(vel) {
-                    add(p, w);
-                    mean_vel += w * v;
-                }
-            }
-            Kind::Road {
-                network,
-                lanes,
-                speed,
-                ..
-            } => {
-                // A lane's direction depends on its index only: a small direct-mapped cache
-                // of `network.direction` (a call per particle otherwise).
-                let mut cache = [(usize::MAX, DVec2::ZERO); DIRECTION_CACHE];
-                let particles = self.pos.iter().zip(&self.weights).zip(lanes).zip(speed);
-                for (((&p, &w), lane), &s) in particles {
-                    add(p, w);
-                    let slot = &mut cache[lane.lane() % DIRECTION_CACHE];
-                    if slot.0 != lane.lane() {
-                        *slot = (lane.lane(), network.direction(lane));
-                    }
-                    mean_vel += (w * s) * slot.1;
-                }
-            }
-        }
+        // One pass, relative to the first particle.
+        let Sums {
+            origin,
+            w: sum_w,
+            w2: sum_w2,
+            d: sum_d,
+            d2: sum_d2,
+            vel: mean_vel,
+        } = self.kind.particles().sums(&self.pos, &self.weights);
         let usable = sum_w > 0.0 && sum_w.is_finite();
         let (mean_rel, var) = if usable {
             let m = sum_d / sum_w;
