@@ -2,7 +2,8 @@
 
 use crate::error::PlanError;
 use crate::path::PathPiece;
-use crate::plan::{Plan, Problem};
+use crate::plan::{Plan, PlanOutcome};
+use crate::problem::Problem;
 use crate::tangents::{directed_tangent, fast_arc_angle};
 use glam::DVec2;
 use standoff_geometry::Circle;
@@ -81,7 +82,7 @@ impl Table {
 /// Edge cases (see [`Plan`]): start inside a circle: leaves straight to the nearest free
 /// point first (`start_inside`); goal inside: the goal is moved to the nearest free point
 /// (`goal_inside`); start == goal: empty path; goal enclosed by overlapping circles: empty
-/// path, `reachable == false`. Circles with radius `<= 1e-6` m are ignored; a leg may graze a
+/// path, [`PlanOutcome::Unreachable`]. Circles with radius `<= 1e-6` m are ignored; a leg may graze a
 /// circle by at most `1e-6` m.
 ///
 /// Cost: each expansion generates `4 n + 1` candidate edges (about 0.1-0.5 ms for 50
@@ -104,8 +105,8 @@ impl Table {
 pub fn plan_exact(start: DVec2, goal: DVec2, circles: &[Circle]) -> Result<Plan, PlanError> {
     let problem = Problem::new(start, goal, circles)?;
     Ok(match search(&problem) {
-        Some(pieces) => problem.finish(pieces, true, false),
-        None => problem.finish(Vec::new(), false, false),
+        Some(pieces) => problem.finish(pieces, PlanOutcome::Found),
+        None => problem.finish(Vec::new(), PlanOutcome::Unreachable),
     })
 }
 
@@ -318,7 +319,7 @@ mod tests {
         assert_eq!(plan.path.length_m, 5.0);
         assert!(!plan.has_warnings());
         let same = plan_exact(DVec2::ONE, DVec2::ONE, &[]).unwrap();
-        assert!(same.path.is_empty() && same.reachable);
+        assert!(same.path.is_empty() && same.reachable());
     }
 
     #[test]
@@ -345,7 +346,7 @@ mod tests {
             })
             .collect();
         let plan = plan_exact(DVec2::new(200.0, 0.0), DVec2::ZERO, &ring).unwrap();
-        assert!(!plan.reachable);
+        assert!(!plan.reachable());
         assert!(plan.path.is_empty());
     }
 

@@ -3,7 +3,8 @@
 
 use crate::error::PlanError;
 use crate::obstacle::Obstacle;
-use crate::plan::{Plan, Planner};
+use crate::plan::Plan;
+use crate::planner::Planner;
 use glam::DVec2;
 use standoff_geometry::Circle;
 

@@ -29,8 +29,9 @@
 //! Planning:
 //! - [`plan_exact`] (default): A* over the tangent graph, the exact shortest path.
 //! - [`plan_paper`] with [`PaperConfig`]: the paper's MEO forward search (eq. 20, Figure 10).
-//! - [`Planner`]: either, by value; [`Plan`]: the path plus warnings (start or goal inside an
-//!   obstacle, unreachable goal, fallback).
+//! - [`Planner`]: either, by value; [`Plan`]: the path, the goal planned to, whether the start
+//!   or goal was inside an obstacle, and the [`PlanOutcome`] (found, the paper planner's
+//!   fallback to the exact one, unreachable).
 //! - [`orbit_blockage`] / [`OrbitBlockage`]: where the standoff orbit runs through obstacles
 //!   and the point beyond them to rejoin it.
 //! - [`Path`] / [`PathPiece`]: lines and arcs with length; for guidance [`Path::course`]
@@ -57,7 +58,7 @@
 //! let circles = field.planning_circles(0.0, margin);
 //! let (uav_pos, goal) = (DVec2::new(-160.0, -140.0), DVec2::new(250.0, 250.0));
 //! let plan = Planner::default().plan(uav_pos, goal, &circles).unwrap();
-//! assert!(plan.reachable && !plan.has_warnings());
+//! assert!(plan.reachable() && !plan.has_warnings());
 //! assert!(plan.path.length_m >= uav_pos.distance(goal));
 //! // Every flown piece keeps clear of the real obstacles.
 //! for w in plan.path.sample(1.0).windows(2) {
@@ -80,6 +81,8 @@ mod orbit;
 mod paper;
 mod path;
 mod plan;
+mod planner;
+mod problem;
 mod tangents;
 
 pub use error::{ObstacleError, PlanError};
@@ -91,7 +94,8 @@ pub use obstacle::Obstacle;
 pub use orbit::{OrbitBlockage, orbit_blockage};
 pub use paper::{PaperConfig, plan_paper};
 pub use path::{Path, PathPiece};
-pub use plan::{Plan, Planner};
+pub use plan::{Plan, PlanOutcome};
+pub use planner::Planner;
 
 /// Re-export of parry2d-f64, so callers can build shapes for [`Obstacle::from_shape`].
 pub use parry2d_f64;

@@ -4,7 +4,8 @@
 use crate::error::PlanError;
 use crate::exact;
 use crate::path::PathPiece;
-use crate::plan::{Plan, Problem};
+use crate::plan::{Plan, PlanOutcome};
+use crate::problem::Problem;
 use crate::tangents::{arc_angle, directed_tangent};
 use glam::DVec2;
 use standoff_geometry::Circle;
@@ -63,19 +64,20 @@ impl Default for PaperConfig {
 ///
 /// Edge cases as [`crate::plan_exact`]. If the search finds no complete path within
 /// [`PaperConfig`]'s bounds (e.g. a maze where going around the MEO never clears the line to
-/// the goal), the exact planner's path is returned with `fallback_to_exact` set.
+/// the goal), the exact planner's path is returned as [`PlanOutcome::ExactFallback`] (an
+/// unreachable goal stays [`PlanOutcome::Unreachable`]).
 ///
 /// Errors: a non-finite start, goal, circle centre or radius.
 ///
 /// ```
-/// use standoff_obstacles::{plan_exact, plan_paper, PaperConfig};
+/// use standoff_obstacles::{plan_exact, plan_paper, PaperConfig, PlanOutcome};
 /// use standoff_geometry::Circle;
 /// use glam::DVec2;
 /// let circles = [Circle::new(DVec2::new(0.0, 5.0), 10.0), Circle::new(DVec2::new(40.0, -5.0), 10.0)];
 /// let (s, g) = (DVec2::new(-40.0, 0.0), DVec2::new(80.0, 0.0));
 /// let paper = plan_paper(s, g, &circles, &PaperConfig::default()).unwrap();
 /// let exact = plan_exact(s, g, &circles).unwrap();
-/// assert!(!paper.fallback_to_exact);
+/// assert_eq!(paper.outcome, PlanOutcome::Found);
 /// assert!(exact.path.length_m <= paper.path.length_m + 1e-9);
 /// ```
 pub fn plan_paper(
@@ -86,7 +88,7 @@ pub fn plan_paper(
 ) -> Result<Plan, PlanError> {
     let problem = Problem::new(start, goal, circles)?;
     if problem.start().distance(problem.goal()) == 0.0 {
-        return Ok(problem.finish(Vec::new(), true, false));
+        return Ok(problem.finish(Vec::new(), PlanOutcome::Found));
     }
     let mut search = Search {
         p: &problem,
@@ -99,10 +101,12 @@ pub fn plan_paper(
     let s = problem.start_index();
     search.visit(s, 1.0, problem.start(), 0.0, 0);
     match search.best {
-        Some((_, pieces)) => Ok(problem.finish(pieces, true, false)),
+        Some((_, pieces)) => Ok(problem.finish(pieces, PlanOutcome::Found)),
         None => {
             let mut plan = exact::plan_exact(start, goal, circles)?;
-            plan.fallback_to_exact = true;
+            if plan.reachable() {
+                plan.outcome = PlanOutcome::ExactFallback;
+            }
             Ok(plan)
         }
     }
@@ -316,7 +320,7 @@ mod tests {
         let (s, g) = (DVec2::new(-30.0, 1.0), DVec2::new(30.0, 0.0));
         let a = plan_paper(s, g, &c, &PaperConfig::default()).unwrap();
         let b = plan_exact(s, g, &c).unwrap();
-        assert!(!a.fallback_to_exact);
+        assert_ne!(a.outcome, PlanOutcome::ExactFallback);
         assert_abs_diff_eq!(a.path.length_m, b.path.length_m, epsilon = 1e-9);
     }
 
@@ -330,7 +334,7 @@ mod tests {
         let circles = [circle_c, circle_a, circle_b];
         let (s, g) = (DVec2::ZERO, DVec2::new(120.0, 0.0));
         let plan = plan_paper(s, g, &circles, &PaperConfig::default()).unwrap();
-        assert!(!plan.fallback_to_exact);
+        assert_ne!(plan.outcome, PlanOutcome::ExactFallback);
         for q in plan.path.sample(0.2) {
             for c in &circles {
                 assert!(c.signed_distance(q) > -1e-6, "{q} inside {c:?}");
@@ -348,7 +352,7 @@ mod tests {
         let circle_b = Circle::new(DVec2::new(100.0, -3.0), 12.0);
         let (s, g) = (DVec2::ZERO, DVec2::new(140.0, 0.0));
         let plan = plan_paper(s, g, &[circle_b, circle_a], &PaperConfig::default()).unwrap();
-        assert!(!plan.fallback_to_exact);
+        assert_ne!(plan.outcome, PlanOutcome::ExactFallback);
         let arcs: Vec<Circle> = plan
             .path
             .pieces
@@ -371,7 +375,7 @@ mod tests {
             ..PaperConfig::default()
         };
         let plan = plan_paper(DVec2::ZERO, DVec2::new(100.0, 0.0), &circles, &cfg).unwrap();
-        assert!(plan.fallback_to_exact && plan.reachable);
+        assert_eq!(plan.outcome, PlanOutcome::ExactFallback);
         assert!(plan.path.length_m > 100.0);
     }
 }

@@ -127,7 +127,7 @@ impl Avoider {
         let Ok(plan) = obstacles.planner.plan(uav_pos, goal, &circles) else {
             return;
         };
-        if !plan.reachable || (plan.is_direct() && goal == law_goal) {
+        if !plan.reachable() || (plan.is_direct() && goal == law_goal) {
             return;
         }
         self.following = follow(&plan, uav_pos);

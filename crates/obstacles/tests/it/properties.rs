@@ -18,7 +18,7 @@ proptest! {
         let exact = plan_exact(start, goal, &circles).unwrap();
         let paper = plan_paper(start, goal, &circles, &PaperConfig::default()).unwrap();
         for plan in [&exact, &paper] {
-            prop_assert!(plan.reachable);
+            prop_assert!(plan.reachable());
             prop_assert!(!plan.start_inside && !plan.goal_inside);
             prop_assert!(path_clearance(&plan.path, &circles) > -1e-6);
             prop_assert!(plan.path.length_m >= start.distance(goal) - 1e-9);
@@ -47,8 +47,8 @@ proptest! {
         prop_assume!(outside(start, &inflated, 0.0) && outside(goal, &inflated, 0.0));
         let exact = plan_exact(start, goal, &inflated).unwrap();
         let paper = plan_paper(start, goal, &inflated, &PaperConfig::default()).unwrap();
-        prop_assert_eq!(exact.reachable, paper.reachable);
-        if exact.reachable {
+        prop_assert_eq!(exact.reachable(), paper.reachable());
+        if exact.reachable() {
             prop_assert!(path_clearance(&exact.path, &inflated) > -1e-6);
             prop_assert!(path_clearance(&paper.path, &inflated) > -1e-6);
             prop_assert!(exact.path.length_m <= paper.path.length_m + 1e-6);
@@ -101,7 +101,7 @@ proptest! {
             for piece in &plan.path.pieces {
                 prop_assert!(piece.start().is_finite() && piece.end().is_finite());
             }
-            if plan.reachable && !plan.path.is_empty() {
+            if plan.reachable() && !plan.path.is_empty() {
                 prop_assert!(plan.path.end().unwrap().distance(plan.goal) <= 1e-6 * (1.0 + plan.goal.length()));
             }
         }

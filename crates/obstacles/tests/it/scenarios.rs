@@ -4,8 +4,8 @@ use crate::common::path_clearance;
 use glam::DVec2;
 use standoff_geometry::Circle;
 use standoff_obstacles::{
-    Obstacle, ObstacleField, PaperConfig, PlanError, Planner, merge_overlapping, plan_exact,
-    plan_paper, safety_margin_m,
+    Obstacle, ObstacleField, PaperConfig, PlanError, PlanOutcome, Planner, merge_overlapping,
+    plan_exact, plan_paper, safety_margin_m,
 };
 
 fn fig15() -> ObstacleField {
@@ -39,7 +39,7 @@ fn fig15_layout_is_planned_around_as_a_union() {
     let exact = plan_exact(start, goal, &circles).unwrap();
     let paper = plan_paper(start, goal, &circles, &PaperConfig::default()).unwrap();
     for plan in [&exact, &paper] {
-        assert!(plan.reachable && !plan.has_warnings());
+        assert!(plan.reachable() && !plan.has_warnings());
         assert!(path_clearance(&plan.path, &circles) > -1e-6);
         for w in plan.path.sample(0.5).windows(2) {
             assert!(field.segment_clearance_m(w[0], w[1], 0.0) >= margin - 1e-3);
@@ -72,7 +72,11 @@ fn fig15_paper_planner_needs_no_fallback() {
             let exact = field
                 .plan(&Planner::Exact, start, goal, 0.0, margin)
                 .unwrap();
-            assert!(!paper.fallback_to_exact, "{start} -> {goal}");
+            assert_ne!(
+                paper.outcome,
+                PlanOutcome::ExactFallback,
+                "{start} -> {goal}"
+            );
             assert!(exact.path.length_m <= paper.path.length_m + 1e-9);
         }
     }
@@ -84,7 +88,7 @@ fn fig15_paper_planner_needs_no_fallback() {
 fn start_or_goal_inside_is_flagged_and_handled() {
     let circles = [Circle::new(DVec2::ZERO, 50.0)];
     let plan = plan_exact(DVec2::new(-200.0, 0.0), DVec2::new(10.0, 0.0), &circles).unwrap();
-    assert!(plan.goal_inside && !plan.start_inside && plan.reachable);
+    assert!(plan.goal_inside && !plan.start_inside && plan.reachable());
     assert!((plan.goal - DVec2::new(50.0, 0.0)).length() < 1e-9);
     let plan = plan_exact(DVec2::new(0.0, 20.0), DVec2::new(0.0, 300.0), &circles).unwrap();
     assert!(plan.start_inside);
