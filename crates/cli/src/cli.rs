@@ -1,5 +1,5 @@
-//! Command-line definitions (clap derive): `run`, `validate`, `figures`, `sweep`,
-//! `sweep-merge`.
+//! Command-line definitions (clap derive): `run`, `validate`, `map`, `figures`, `sweep`,
+//! `sweep-merge`, each with examples in its long help.
 
 use std::path::PathBuf;
 
@@ -35,15 +35,40 @@ pub enum Command {
     ///
     /// Without --out and --json, prints a human summary per UAV: average steady-state bias
     /// and RMS of |r - R| (m), time (s) and distance (m) to the orbit, efficiency D_x / d,
-    /// share of samples with the target in the field of view, distance flown (m).
+    /// share of samples with the target in the field of view, distance flown (m). A run
+    /// that takes more than a second shows a progress bar on stderr when it is a terminal.
+    #[command(after_long_help = "Examples:
+  standoff run scenarios/fig11-kinematic.toml
+  standoff run scenarios/fig14-kouvola.toml --out out/kouvola --json > summary.json")]
     Run(RunArgs),
     /// Check a scenario file and report every problem found (nothing is simulated).
+    #[command(after_long_help = "Examples:
+  standoff validate scenarios/fig12-wind02.toml
+  for f in scenarios/*.toml; do standoff validate \"$f\" || exit 1; done")]
     Validate(ValidateArgs),
+    /// Describe a road map (GeoJSON or TOML): its local bounds in metres, nodes, edges and
+    /// connected components, as a scenario's `target.map` would load it.
+    #[command(after_long_help = "Examples:
+  standoff map scenarios/maps/osm-roads-kouvola.geojson
+  standoff map scenarios/maps/crossroads.toml")]
+    Map(MapArgs),
     /// Regenerate the paper's figures (SVG + CSV of the plotted data per figure).
+    ///
+    /// Run it from the repository root (the trajectory figures run the files of
+    /// scenarios/), or give --scenarios DIR. Nothing is written unless every figure could
+    /// be computed.
+    #[command(after_long_help = "Examples:
+  standoff figures
+  standoff figures --only fig07 --out /tmp/figures")]
     Figures(FiguresArgs),
     /// Run a Monte Carlo campaign: every grid point x seed of the scenario's [sweep] table.
+    #[command(after_long_help = "Examples:
+  standoff sweep campaign.toml --out results/whole
+  standoff sweep campaign.toml --out results/shard-0 --shard 0/4   # every 4th run from run 0")]
     Sweep(crate::commands::sweep::SweepArgs),
     /// Join the output folders of `standoff sweep --shard` runs into one campaign.
+    #[command(after_long_help = "Example:
+  standoff sweep-merge results/shard-* --out results/merged")]
     SweepMerge(crate::commands::sweep::SweepMergeArgs),
 }
 
@@ -67,6 +92,14 @@ pub struct RunArgs {
 pub struct ValidateArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
+}
+
+/// Arguments of `standoff map`.
+#[derive(Debug, Args)]
+pub struct MapArgs {
+    /// Road map file: `.geojson` (OpenStreetMap-style LineStrings, projected to local
+    /// metres about its reference) or `.toml` (the format of docs/scenario-format.md).
+    pub map: std::path::PathBuf,
 }
 
 /// Arguments of `standoff figures`.
@@ -101,6 +134,19 @@ mod tests {
         assert_eq!(e.exit_code(), 2);
         let e = Cli::try_parse_from(["standoff", "--help"]).unwrap_err();
         assert_eq!(e.exit_code(), 0);
+    }
+
+    #[test]
+    fn every_subcommand_has_examples_in_its_long_help() {
+        let mut cli = Cli::command();
+        for sub in cli.get_subcommands_mut() {
+            let help = sub.render_long_help().to_string();
+            assert!(
+                help.contains("Example") && help.contains("standoff "),
+                "{}: {help}",
+                sub.get_name()
+            );
+        }
     }
 
     #[test]

@@ -1,5 +1,5 @@
-//! The `standoff` command-line tool: `run`, `validate`, `figures`, `sweep` and `sweep-merge`
-//! (see `standoff --help`).
+//! The `standoff` command-line tool: `run`, `validate`, `map`, `figures`, `sweep` and
+//! `sweep-merge` (see `standoff --help`).
 //!
 //! Exit status: 0 on success, 2 on bad input (usage errors, unreadable or invalid
 //! scenarios), 1 on any other failure. Errors are one message on stderr; warnings go to
@@ -51,6 +51,7 @@ fn dispatch(cli: &Cli) -> Result<(), CliError> {
     match &cli.command {
         Command::Run(args) => commands::run::run(args),
         Command::Validate(args) => commands::validate::validate(args),
+        Command::Map(args) => commands::map::map(args),
         Command::Figures(args) => figures::figures(args),
         Command::Sweep(args) => commands::sweep::sweep(args),
         Command::SweepMerge(args) => commands::sweep::sweep_merge(args),

@@ -12,7 +12,7 @@
 //! | --- | --- |
 //! | Read and validate a scenario file; every problem with key and line | [`load_scenario`], [`parse_scenario`], [`ScenarioError`], [`Problem`] |
 //! | The validated scenario | [`Scenario`], [`UavConfig`], [`TargetSpec`], [`SimSettings`], [`MetricsSettings`], [`PredictorSettings`], [`ParticleMotion`], [`ObstacleSettings`], [`LawKind`], [`Flag`] |
-//! | The time loop of DESIGN.md (sensor, predictor, planning, guidance, turn-limited step) | [`run`] |
+//! | The time loop of DESIGN.md (sensor, predictor, planning, guidance, turn-limited step) | [`run`], [`run_with_progress`] |
 //! | Obstacle avoidance: when the UAV follows a planned path | [`run`] (module docs of the loop), `docs/scenario-format.md` |
 //! | Particle tracking: where the UAV steers with a predictor | [`run`] (module docs of the loop), `docs/scenario-format.md` |
 //! | Metrics per UAV, as defined in `docs/scenario-format.md` | [`Metrics`] |
@@ -95,7 +95,7 @@ pub use keyed::Keyed;
 pub use metrics::Metrics;
 pub use output::write_outputs_atomic;
 pub use plot::{ObstacleOutline, PlotData, UavPath};
-pub use run::run;
+pub use run::{run, run_with_progress};
 pub use scenario::{
     Flag, LawKind, MetricsSettings, ObstacleSettings, ParticleMotion, PredictorSettings, Scenario,
     SimSettings, TargetSpec, UavConfig,

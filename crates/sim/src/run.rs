@@ -98,6 +98,12 @@ struct UavRun<'a> {
 /// assert!(m.asb_m.unwrap() < 1.0); // T+LVFG holds the 30 m circle closely
 /// ```
 pub fn run(scenario: &Scenario) -> RunResult {
+    run_with_progress(scenario, &mut |_| {})
+}
+
+/// [`run`], calling `on_step(k)` after each step `k` (from 1 to `sim.steps`), e.g. for a
+/// progress bar. The result is the same as [`run`]'s.
+pub fn run_with_progress(scenario: &Scenario, on_step: &mut dyn FnMut(u64)) -> RunResult {
     let sim = &scenario.sim;
     let dt_s = sim.dt_s;
     let wind_vel = scenario.wind_vel;
@@ -224,6 +230,7 @@ pub fn run(scenario: &Scenario) -> RunResult {
         }
         if k < sim.steps {
             target.advance(dt_s, &mut target_rng);
+            on_step(k + 1);
         }
     }
     finish(scenario, &uavs, trajectory)

@@ -1,6 +1,10 @@
 //! `standoff run SCENARIO [--out DIR] [--json]`: simulate and report.
 
 use std::fmt::Write as _;
+use std::io::IsTerminal;
+use std::time::{Duration, Instant};
+
+use indicatif::{ProgressBar, ProgressStyle};
 
 use serde_json::Value;
 
@@ -13,8 +17,13 @@ use crate::plot::trajectory::render_svg;
 /// atomically (everything is rendered in memory first, so a failure leaves no file);
 /// `--json` prints the summary object on stdout; neither prints a human summary.
 pub fn run(args: &RunArgs) -> Result<(), CliError> {
+    if let Some(dir) = &args.out {
+        super::check_out_dir(dir)?;
+    }
     let scenario = super::load(&args.scenario)?;
-    let result = standoff_sim::run(&scenario);
+    let mut progress = RunProgress::new(scenario.sim().steps, std::io::stderr().is_terminal());
+    let result = standoff_sim::run_with_progress(&scenario, &mut |k| progress.step(k));
+    progress.finish();
     let json = standoff_sim::summary_json(&result);
     if let Some(dir) = &args.out {
         let csv = standoff_sim::trajectory_csv(&result);
@@ -46,8 +55,65 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     }
 }
 
+/// How long a run goes before its progress bar appears.
+const QUIET_FOR: Duration = Duration::from_secs(1);
+
+/// The progress bar of a long run: on stderr, only when it is a terminal, and only once the
+/// run has taken [`QUIET_FOR`] (a short run prints nothing).
+struct RunProgress {
+    steps: u64,
+    terminal: bool,
+    start: Instant,
+    bar: Option<ProgressBar>,
+}
+
+impl RunProgress {
+    fn new(steps: u64, terminal: bool) -> Self {
+        Self {
+            steps,
+            terminal,
+            start: Instant::now(),
+            bar: None,
+        }
+    }
+
+    /// Step `k` of the run is done.
+    fn step(&mut self, k: u64) {
+        if !self.terminal {
+            return;
+        }
+        match &self.bar {
+            Some(bar) => bar.set_position(k),
+            None if shows_bar(self.terminal, self.start.elapsed()) => {
+                let bar = ProgressBar::new(self.steps);
+                if let Ok(style) = ProgressStyle::with_template(
+                    "run {bar:30} {pos}/{len} steps {elapsed} (eta {eta})",
+                ) {
+                    bar.set_style(style);
+                }
+                bar.set_position(k);
+                self.bar = Some(bar);
+            }
+            None => {}
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}
+
+/// Whether a run that has taken `elapsed` so far shows its bar.
+fn shows_bar(terminal: bool, elapsed: Duration) -> bool {
+    terminal && elapsed >= QUIET_FOR
+}
+
 /// A human-readable rendering of the JSON summary: name, steps, duration, then one block of
-/// metrics per UAV (keys carry their unit suffix; null prints as "n/a"), then any flags.
+/// metrics per UAV, titled `uavs[i] (name)` with `i` from 0 as in error messages and the
+/// CSV's `uav<i>_` columns (keys carry their unit suffix; null prints as "n/a"), then any
+/// flags.
 pub fn human_summary(summary: &Value) -> String {
     let mut s = String::new();
     let name = summary
@@ -68,10 +134,7 @@ pub fn human_summary(summary: &Value) -> String {
     };
     for (i, block) in blocks.iter().enumerate() {
         let name = block.get("name").and_then(Value::as_str).filter(|_| named);
-        let title = name.map_or_else(
-            || format!("UAV {}", i + 1),
-            |n| format!("UAV {} ({n})", i + 1),
-        );
+        let title = name.map_or_else(|| format!("uavs[{i}]"), |n| format!("uavs[{i}] ({n})"));
         let _ = writeln!(s, "{title}:");
         for key in ["law", "direction", "standoff_radius_m", "flags"] {
             if let Some(v) = block.get(key) {
@@ -135,9 +198,28 @@ mod tests {
         let v = json!({"name": "y", "uavs": [{"name": "a", "flags": [], "metrics": {"a_m": 1}},
             {"name": "b", "flags": ["x", "y"], "metrics": {"a_m": 2}}]});
         let s = human_summary(&v);
-        assert!(s.contains("UAV 1 (a):") && s.contains("UAV 2 (b):"), "{s}");
+        // 0-based, as in the scenario's error messages (`uavs[0]`) and the CSV (`uav0_`).
+        assert!(
+            s.contains("uavs[0] (a):") && s.contains("uavs[1] (b):"),
+            "{s}"
+        );
         assert!(s.contains("none") && s.contains("x, y"), "{s}");
         assert!(human_summary(&json!(null)).starts_with("scenario (unnamed)"));
+    }
+
+    #[test]
+    fn the_bar_shows_only_on_a_terminal_for_a_long_run() {
+        assert!(!shows_bar(false, Duration::from_secs(60)));
+        assert!(!shows_bar(true, Duration::from_millis(200)));
+        assert!(shows_bar(true, Duration::from_secs(2)));
+        // Off a terminal nothing is drawn, however long the run.
+        let mut p = RunProgress::new(10, false);
+        p.start = p
+            .start
+            .checked_sub(Duration::from_secs(5))
+            .unwrap_or(p.start);
+        p.step(3);
+        assert!(p.bar.is_none());
     }
 
     #[test]

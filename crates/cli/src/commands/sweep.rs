@@ -9,6 +9,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use standoff_sim::sweep::{Shard, SweepError, SweepResults, merge_shards, plan_sweep, run_sweep};
 
+use crate::commands::read_text;
 use crate::error::CliError;
 use crate::output::{eprint_line, print_stdout};
 
@@ -53,6 +54,7 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
         None => Shard::WHOLE,
         Some(spec) => parse_shard(spec, &|k| std::env::var(k).ok())?,
     };
+    crate::commands::check_out_dir(&args.out)?;
     let text = read_text(&args.scenario, standoff_sim::limits::MAX_SCENARIO_BYTES)?;
     let plan = plan_sweep(&text, &args.scenario).map_err(sweep_error)?;
     let warnings = plan.warnings();
@@ -88,6 +90,7 @@ pub fn sweep(args: &SweepArgs) -> Result<(), CliError> {
 
 /// Runs `standoff sweep-merge`.
 pub fn sweep_merge(args: &SweepMergeArgs) -> Result<(), CliError> {
+    crate::commands::check_out_dir(&args.out)?;
     let mut parts = Vec::with_capacity(args.shards.len());
     for dir in &args.shards {
         let manifest = read_text(&dir.join("sweep.json"), u64::MAX)?;
@@ -143,20 +146,6 @@ fn parse_shard(spec: &str, env: &dyn Fn(&str) -> Option<String>) -> Result<Shard
     };
     Shard::new(k, n)
         .ok_or_else(|| bad(format!("needs N >= 1 and 0 <= K < N, got K = {k}, N = {n}")))
-}
-
-/// Reads a UTF-8 file of at most `max_bytes`; any problem is bad input (exit 2).
-fn read_text(path: &Path, max_bytes: u64) -> Result<String, CliError> {
-    let bad = |m: String| CliError::BadInput(format!("{}: {m}", path.display()));
-    let meta = std::fs::metadata(path).map_err(|e| bad(format!("cannot read: {e}")))?;
-    if meta.is_dir() {
-        return Err(bad("is a directory, not a file".into()));
-    }
-    if meta.len() > max_bytes {
-        return Err(bad(format!("larger than the limit of {max_bytes} bytes")));
-    }
-    let bytes = std::fs::read(path).map_err(|e| bad(format!("cannot read: {e}")))?;
-    String::from_utf8(bytes).map_err(|_| bad("is not UTF-8 text".into()))
 }
 
 /// Writes runs.csv, sweep.json and (when complete) stats.csv; returns their paths.

@@ -47,6 +47,8 @@ pub struct Figure {
     pub about: &'static str,
     /// Computes the figure.
     pub make: fn(&Ctx) -> Result<FigureOutput, CliError>,
+    /// Whether it runs scenario files of the scenarios folder.
+    pub runs_scenarios: bool,
 }
 
 /// Every figure, in order.
@@ -55,56 +57,67 @@ pub const FIGURES: &[Figure] = &[
         id: "fig02",
         about: "LVFG vector fields, CW and CCW, R = 30 m",
         make: fields::fig02,
+        runs_scenarios: false,
     },
     Figure {
         id: "fig03",
         about: "TVFG vector fields, CW and CCW, R = 30 m",
         make: fields::fig03,
+        runs_scenarios: false,
     },
     Figure {
         id: "fig05",
         about: "example trajectories at rho = 0 and pi, LVFG and TVFG",
         make: scenarios::fig05,
+        runs_scenarios: true,
     },
     Figure {
         id: "fig06",
         about: "distance and time efficiency vs relative heading, TVFG and LVFG",
         make: efficiency::fig06,
+        runs_scenarios: false,
     },
     Figure {
         id: "fig07",
         about: "Prop. 3 average steady-state bias vs radius, closed forms and simulation",
         make: prop3::fig07,
+        runs_scenarios: false,
     },
     Figure {
         id: "fig08",
         about: "Prop. 4 coverage probability vs distance, closed form and Monte Carlo",
         make: coverage::fig08,
+        runs_scenarios: false,
     },
     Figure {
         id: "fig11",
         about: "T+LVFG with four target models",
         make: scenarios::fig11,
+        runs_scenarios: true,
     },
     Figure {
         id: "fig12",
         about: "stationary target in wind, LVFG vs T+LVFG",
         make: scenarios::fig12,
+        runs_scenarios: true,
     },
     Figure {
         id: "fig13",
         about: "moving targets with and without wind, LVFG vs T+LVFG",
         make: scenarios::fig13,
+        runs_scenarios: true,
     },
     Figure {
         id: "fig14",
         about: "particle-filter tracking on road maps",
         make: scenarios::fig14,
+        runs_scenarios: true,
     },
     Figure {
         id: "fig15",
         about: "obstacle avoidance",
         make: scenarios::fig15,
+        runs_scenarios: true,
     },
 ];
 
@@ -124,6 +137,17 @@ pub fn figures(args: &FiguresArgs) -> Result<(), CliError> {
         }
         None => FIGURES.iter().collect(),
     };
+    // Everything that can be checked is checked before anything is computed or written.
+    crate::commands::check_out_dir(&args.out)?;
+    if selected.iter().any(|f| f.runs_scenarios) {
+        std::fs::read_dir(&args.scenarios).map_err(|e| {
+            CliError::BadInput(format!(
+                "--scenarios {}: cannot list the scenarios ({e}); run `standoff figures` from \
+                 the repository root or give --scenarios DIR; nothing was written",
+                args.scenarios.display()
+            ))
+        })?;
+    }
     let ctx = Ctx {
         scenarios_dir: args.scenarios.clone(),
     };
@@ -137,27 +161,18 @@ pub fn figures(args: &FiguresArgs) -> Result<(), CliError> {
         })
         .collect();
     bar.finish_and_clear();
+    // Any failed figure fails the command before a file is written.
+    let outputs: Vec<FigureOutput> = outputs.into_iter().collect::<Result<_, _>>()?;
     let mut report = String::new();
-    for (fig, out) in selected.iter().zip(outputs) {
-        let out = out?;
+    let mut files: Vec<(&str, &[u8])> = Vec::new();
+    for (fig, out) in selected.iter().zip(&outputs) {
         if out.files.is_empty() {
             for note in &out.notes {
                 crate::output::eprint_line(&format!("warning: {}: {note}", fig.id));
             }
             continue;
         }
-        let files: Vec<(&str, &[u8])> = out
-            .files
-            .iter()
-            .map(|(n, c)| (n.as_str(), c.as_bytes()))
-            .collect();
-        standoff_sim::write_outputs_atomic(&args.out, &files).map_err(|e| {
-            CliError::Failure(format!(
-                "{}: cannot write {}: {e}",
-                args.out.display(),
-                fig.id
-            ))
-        })?;
+        files.extend(out.files.iter().map(|(n, c)| (n.as_str(), c.as_bytes())));
         let names: Vec<&str> = out.files.iter().map(|(n, _)| n.as_str()).collect();
         report.push_str(&format!(
             "{}: {} ({})\n",
@@ -169,6 +184,12 @@ pub fn figures(args: &FiguresArgs) -> Result<(), CliError> {
             report.push_str(&format!("  {note}\n"));
         }
     }
+    standoff_sim::write_outputs_atomic(&args.out, &files).map_err(|e| {
+        CliError::Failure(format!(
+            "{}: cannot write the figures: {e}",
+            args.out.display()
+        ))
+    })?;
     print_stdout(&report)
 }
 

@@ -11,7 +11,7 @@ use super::{Bounds, FONT, PlotError, circle_points, color, equal_aspect_ranges, 
 /// One UAV's flown path.
 #[derive(Debug, Clone, PartialEq)]
 pub struct UavTrack {
-    /// Legend label, e.g. `"UAV 1 (T+LVFG)"`.
+    /// Legend label, e.g. `"uav0 (T+LVFG)"`.
     pub label: String,
     /// Positions (east, north) in metres, one per sample.
     pub path_m: Vec<DVec2>,

@@ -5,7 +5,9 @@ use std::path::Path;
 
 use serde_json::Value;
 
-use crate::helpers::{arg, code, metric, standoff, standoff_env, stderr, stdout, uav_blocks};
+use crate::helpers::{
+    arg, code, metric, standoff, standoff_env, standoff_in, stderr, stdout, uav_blocks,
+};
 
 /// A small valid scenario: T+LVFG around a stationary target.
 pub const GOOD: &str = r#"name = "cli-test"
@@ -208,15 +210,176 @@ fn two_runs_are_byte_identical_whatever_the_thread_count() {
 }
 
 #[test]
-fn unwritable_out_is_a_failure_not_bad_input() {
+fn out_that_cannot_be_a_folder_is_bad_input_naming_the_path() {
     let dir = tempfile::tempdir().unwrap();
     let path = write_scenario(dir.path(), "good.toml", GOOD);
     let blocker = dir.path().join("file");
     fs::write(&blocker, "x").unwrap();
-    let out = standoff(&["run", &path, "--out", &arg(&blocker.join("sub"))]);
-    assert_eq!(code(&out), Some(1), "{}", stderr(&out));
-    assert!(stderr(&out).starts_with("error: "), "{}", stderr(&out));
-    assert!(!stderr(&out).contains("panicked"));
+    let sub = blocker.join("sub");
+    for (args, expected) in [
+        (
+            vec!["run", &path, "--out", blocker.to_str().unwrap()],
+            format!(
+                "error: --out {}: not a directory (it is an existing file)",
+                arg(&blocker)
+            ),
+        ),
+        (
+            vec!["run", &path, "--out", sub.to_str().unwrap()],
+            format!(
+                "error: --out {}: not a directory ({} is a file)",
+                arg(&sub),
+                arg(&blocker)
+            ),
+        ),
+        (
+            vec!["sweep", &path, "--out", blocker.to_str().unwrap()],
+            format!("error: --out {}: not a directory", arg(&blocker)),
+        ),
+        (
+            vec!["figures", "--only", "fig02", "--out", sub.to_str().unwrap()],
+            format!("error: --out {}: not a directory", arg(&sub)),
+        ),
+    ] {
+        let out = standoff(&args);
+        assert_eq!(code(&out), Some(2), "{args:?}: {}", stderr(&out));
+        assert!(
+            stderr(&out).starts_with(&expected),
+            "{args:?}: {}",
+            stderr(&out)
+        );
+        assert_eq!(stderr(&out).lines().count(), 1, "{}", stderr(&out));
+    }
+    assert_eq!(fs::read_to_string(&blocker).unwrap(), "x");
+}
+
+#[test]
+fn one_missing_bracket_is_one_error() {
+    let dir = tempfile::tempdir().unwrap();
+    // The `]` of line 10 is missing; the parser notices on line 11. Its recovery would then
+    // give some 20 more errors down the file.
+    let broken = GOOD.replace("position_m = [100.0, 100.0]", "position_m = [100.0, 100.0");
+    let path = write_scenario(dir.path(), "broken.toml", &broken);
+    for cmd in ["validate", "run"] {
+        let out = standoff(&[cmd, &path]);
+        assert_eq!(code(&out), Some(2), "{}", stderr(&out));
+        let err = stderr(&out);
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(
+            err.starts_with(&format!("error: {path}: uavs[0].position_m"))
+                && err.contains("(line 11)"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn human_summary_numbers_uavs_from_0_as_errors_and_csv_do() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = write_scenario(dir.path(), "good.toml", GOOD);
+    let text = stdout(&standoff(&["run", &path]));
+    assert!(text.contains("\nuavs[0] (uav0):\n"), "{text}");
+    let out_dir = dir.path().join("out");
+    let out = standoff(&["run", &path, "--out", &arg(&out_dir)]);
+    assert_eq!(code(&out), Some(0), "{}", stderr(&out));
+    let csv = fs::read_to_string(out_dir.join("trajectory.csv")).unwrap();
+    assert!(
+        csv.lines().next().unwrap().contains("uav0_x_m"),
+        "{csv:.200}"
+    );
+    let bad = write_scenario(
+        dir.path(),
+        "bad.toml",
+        &GOOD.replace("speed_m_s = 14.0", "speed_m_s = -1.0"),
+    );
+    assert!(stderr(&standoff(&["validate", &bad])).contains("uavs[0].speed_m_s"));
+}
+
+#[test]
+fn a_run_off_a_terminal_prints_no_progress() {
+    // The tests' stderr is a pipe: no bar, whatever the run's length.
+    let dir = tempfile::tempdir().unwrap();
+    let long = GOOD.replace("duration_s = 120.0", "duration_s = 20000.0");
+    let path = write_scenario(dir.path(), "long.toml", &long);
+    let out = standoff(&["run", &path, "--json"]);
+    assert_eq!(code(&out), Some(0), "{}", stderr(&out));
+    assert_eq!(stderr(&out), "");
+}
+
+#[test]
+fn figures_outside_the_repository_refuse_before_writing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = standoff_in(dir.path(), &["figures"]);
+    assert_eq!(code(&out), Some(2), "{}", stderr(&out));
+    let err = stderr(&out);
+    assert!(
+        err.starts_with("error: --scenarios scenarios: cannot list the scenarios")
+            && err.contains("nothing was written"),
+        "{err}"
+    );
+    assert_eq!(
+        fs::read_dir(dir.path()).unwrap().count(),
+        0,
+        "wrote into the folder"
+    );
+    // The computed figures need no scenario folder.
+    let out = standoff_in(dir.path(), &["figures", "--only", "fig02", "--out", "figs"]);
+    assert_eq!(code(&out), Some(0), "{}", stderr(&out));
+    assert!(dir.path().join("figs/fig02.svg").exists());
+}
+
+#[test]
+fn map_prints_bounds_counts_and_components() {
+    let out = standoff(&["map", "scenarios/maps/crossroads.toml"]);
+    assert_eq!(code(&out), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.starts_with("scenarios/maps/crossroads.toml: TOML road map\n"),
+        "{text}"
+    );
+    for part in [
+        "bounds      x_m [",
+        "nodes       ",
+        "edges       ",
+        "components  ",
+    ] {
+        assert!(text.contains(part), "{text}");
+    }
+    let out = standoff(&["map", "scenarios/maps/osm-roads-kouvola.geojson"]);
+    assert_eq!(code(&out), Some(0), "{}", stderr(&out));
+    assert!(
+        stdout(&out).contains("local metres from lon 26.9"),
+        "{}",
+        stdout(&out)
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let bad = write_scenario(dir.path(), "bad.toml", "[[nodes]]\nid = 1\nx_m = 0.0\n");
+    for (file, expected) in [
+        (bad.as_str(), "bad.toml: "),
+        ("missing.geojson", "missing.geojson: cannot read"),
+        ("scenarios/fig05-rho0.txt", "unknown map format"),
+    ] {
+        let out = standoff(&["map", file]);
+        assert_eq!(code(&out), Some(2), "{file}: {}", stderr(&out));
+        assert!(
+            stderr(&out).starts_with("error: ") && stderr(&out).contains(expected),
+            "{}",
+            stderr(&out)
+        );
+    }
+}
+
+#[test]
+fn every_subcommand_long_help_shows_examples() {
+    for sub in ["run", "validate", "map", "figures", "sweep", "sweep-merge"] {
+        let out = standoff(&[sub, "--help"]);
+        assert_eq!(code(&out), Some(0));
+        let text = stdout(&out);
+        assert!(
+            text.contains("Example") && text.contains(&format!("standoff {sub} ")),
+            "{sub}: {text}"
+        );
+    }
 }
 
 #[test]

@@ -26,6 +26,15 @@ pub fn standoff_env(args: &[&str], env: &[(&str, &str)]) -> Output {
     cmd.output().expect("the standoff binary starts")
 }
 
+/// Runs the `standoff` binary with `args` from the folder `dir` (not the repository).
+pub fn standoff_in(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_standoff"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the standoff binary starts")
+}
+
 /// Exit code (None when killed by a signal).
 pub fn code(out: &Output) -> Option<i32> {
     out.status.code()

@@ -1,9 +1,10 @@
 //! Validation: the file format turned into checked core types, every problem reported.
 //!
-//! [`parse_scenario`] parses the TOML text (syntax errors: all that the parser recovers
-//! from), deserialises it into the file types of [`crate::file`] (unknown keys and wrong
-//! types: serde stops at the first), then checks every value and collects every problem with
-//! its key path and line. Doubtful but runnable input becomes a warning and a [`Flag`].
+//! [`parse_scenario`] parses the TOML text (syntax errors: the first one alone, the parser's
+//! recovery after it only cascades), deserialises it into the file types of [`crate::file`]
+//! (unknown keys and wrong types: serde stops at the first), then checks every value and
+//! collects every problem with its key path and line. Doubtful but runnable input becomes a
+//! warning and a [`Flag`].
 
 mod obstacles;
 mod predictor;
@@ -103,12 +104,14 @@ pub fn parse_scenario(text: &str, path: &Path) -> Result<Scenario, ScenarioError
             ),
         )]));
     }
-    if !syntax.is_empty() {
-        let problems = syntax
-            .iter()
-            .map(|e| problem_at(e.span().map(|s| s.start), e.message()))
-            .collect();
-        return Err(ScenarioError::Invalid(problems));
+    // The first syntax error alone: the parser's recovery after it (a missing `]` makes the
+    // rest of the file one array) only gives cascading, misleading errors.
+    if let Some(e) = syntax
+        .iter()
+        .min_by_key(|e| e.span().map_or(0, |s| s.start))
+    {
+        let problem = problem_at(e.span().map(|s| s.start), e.message());
+        return Err(ScenarioError::Invalid(vec![problem]));
     }
     let file: ScenarioFile = match toml::from_str(text) {
         Ok(f) => f,
