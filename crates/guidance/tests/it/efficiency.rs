@@ -3,29 +3,16 @@
 
 use glam::DVec2;
 use standoff_guidance::{
-    GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, TangentAim, Tvfg, UavState,
-    asb_lvfg,
+    GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, TangentAim, Tvfg, UavState, asb_lvfg,
 };
 
-use crate::flight::paper_limits;
+use crate::flight::still;
 
-/// Flies from `start` against a stationary target at the origin; returns the positions.
+/// Flies from `start` against a stationary target at the origin; returns the positions
+/// (the start and after each of the `steps` steps).
 fn track(law: &dyn GuidanceLaw, start: UavState, dt_s: f64, steps: usize) -> Vec<DVec2> {
-    let limits = paper_limits();
-    let mut uav = start;
-    let mut out = vec![uav.pos];
-    for _ in 0..steps {
-        let input = GuidanceInput {
-            rel_pos: uav.pos,
-            target_vel: DVec2::ZERO,
-            wind_vel: DVec2::ZERO,
-            uav,
-            limits,
-            dt_s,
-        };
-        uav.step(&law.command(&input), &limits, DVec2::ZERO, dt_s);
-        out.push(uav.pos);
-    }
+    let mut out = Vec::with_capacity(steps + 1);
+    still(law, dt_s).fly(start, steps + 1, |input, _| out.push(input.uav.pos));
     out
 }
 

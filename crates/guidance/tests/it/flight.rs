@@ -1,7 +1,8 @@
-//! The sampled loop of DESIGN.md (guidance, turn-limited heading, straight move) for tests.
+//! The sampled loop of standoff-sim (guidance, turn-limited heading, straight move) for
+//! every flight of these tests.
 
 use glam::DVec2;
-use standoff_guidance::{GuidanceInput, GuidanceLaw, UavLimits, UavState};
+use standoff_guidance::{GuidanceCommand, GuidanceInput, GuidanceLaw, UavLimits, UavState};
 
 /// Paper UAV: 14 m/s, 30 deg/s.
 pub fn paper_limits() -> UavLimits {
@@ -18,12 +19,18 @@ pub struct Flight<'a> {
 }
 
 impl Flight<'_> {
-    /// Flies `duration_s` from `uav`; returns the target-relative distances after each step.
-    pub fn ranges(&self, mut uav: UavState, duration_s: f64) -> Vec<f64> {
-        let steps = (duration_s / self.dt_s).round() as usize;
+    /// Flies `samples` samples from `uav` (the target at the origin at the first): at each,
+    /// the law's command for the target-relative input, which `each` sees, then the UAV's
+    /// turn-limited step and the target's move. Returns the state after the last step.
+    /// Panics on a non-finite command.
+    pub fn fly(
+        &self,
+        mut uav: UavState,
+        samples: usize,
+        mut each: impl FnMut(&GuidanceInput, &GuidanceCommand),
+    ) -> UavState {
         let mut target_pos = DVec2::ZERO;
-        let mut out = Vec::with_capacity(steps);
-        for _ in 0..steps {
+        for _ in 0..samples {
             let input = GuidanceInput {
                 rel_pos: uav.pos - target_pos,
                 target_vel: self.target_vel,
@@ -34,10 +41,20 @@ impl Flight<'_> {
             };
             let cmd = self.law.command(&input);
             assert!(cmd.heading_rad.is_finite() && cmd.speed_m_s.is_finite());
+            each(&input, &cmd);
             uav.step(&cmd, &self.limits, self.wind_vel, self.dt_s);
             target_pos += self.dt_s * self.target_vel;
-            out.push((uav.pos - target_pos).length());
         }
+        uav
+    }
+
+    /// Flies `duration_s` from `uav`; returns the target-relative distances after each step.
+    pub fn ranges(&self, uav: UavState, duration_s: f64) -> Vec<f64> {
+        let steps = (duration_s / self.dt_s).round() as usize;
+        let mut out = Vec::with_capacity(steps + 1);
+        // The range after step k is the range of sample k + 1.
+        self.fly(uav, steps + 1, |input, _| out.push(input.rel_pos.length()));
+        out.remove(0);
         out
     }
 

@@ -7,7 +7,7 @@ use standoff_guidance::{
     UavState,
 };
 
-use crate::flight::{Flight, paper_limits};
+use crate::flight::{Flight, paper_limits, still};
 
 /// The same law blind to wind and target motion (heads straight along the field).
 struct Uncompensated<L>(L);
@@ -76,25 +76,17 @@ fn compensation_beats_flying_the_field_blind() {
 #[test]
 fn drift_faster_than_the_uav_gives_infeasible_but_finite_commands() {
     let law = TPlusLvfg::new(60.0, OrbitDirection::Ccw);
-    let limits = paper_limits();
-    let mut uav = UavState::new(DVec2::new(100.0, 0.0), 0.0, 14.0);
-    let wind = DVec2::new(18.0, 0.0);
+    let windy = Flight {
+        wind_vel: DVec2::new(18.0, 0.0),
+        ..still(&law, 1.0)
+    };
+    let uav = UavState::new(DVec2::new(100.0, 0.0), 0.0, 14.0);
     let mut infeasible = 0;
-    for _ in 0..500 {
-        let input = GuidanceInput {
-            rel_pos: uav.pos,
-            target_vel: DVec2::ZERO,
-            wind_vel: wind,
-            uav,
-            limits,
-            dt_s: 1.0,
-        };
-        let cmd = law.command(&input);
-        assert!(cmd.heading_rad.is_finite() && cmd.speed_m_s == 14.0);
+    let end = windy.fly(uav, 500, |input, cmd| {
+        assert!(input.uav.pos.is_finite() && cmd.speed_m_s == 14.0);
         infeasible += usize::from(!cmd.feasible);
-        uav.step(&cmd, &limits, wind, 1.0);
-        assert!(uav.pos.is_finite());
-    }
+    });
+    assert!(end.pos.is_finite());
     // The UAV is blown downwind: most courses back toward the target are infeasible.
     assert!(infeasible > 250, "{infeasible}");
 }

@@ -5,9 +5,11 @@ use approx::assert_abs_diff_eq;
 use glam::DVec2;
 use standoff_guidance::plus::forward_orbit_radius_bound_m;
 use standoff_guidance::{
-    GuidanceInput, GuidanceLaw, GuidanceMode, InfeasibleOrbit, OrbitDirection, TPlusLvfg,
-    TlvfgPlus, UavLimits, UavState, asb_bound_tlvfg,
+    GuidanceLaw, GuidanceMode, InfeasibleOrbit, OrbitDirection, TPlusLvfg, TlvfgPlus, UavLimits,
+    UavState, asb_bound_tlvfg,
 };
+
+use crate::flight::Flight;
 
 /// Issue 9's UAV: 10-20 m/s, 30 deg/s.
 fn band_limits() -> UavLimits {
@@ -76,37 +78,30 @@ impl Run {
 fn fly(
     law: &dyn GuidanceLaw,
     limits: UavLimits,
-    mut uav: UavState,
+    uav: UavState,
     target_vel: DVec2,
     wind_vel: DVec2,
     duration_s: f64,
 ) -> Run {
-    let dt = 1.0;
-    let steps = (duration_s / dt) as usize;
-    let mut target = DVec2::ZERO;
+    let flight = Flight {
+        law,
+        limits,
+        wind_vel,
+        target_vel,
+        dt_s: 1.0,
+    };
+    let steps = (duration_s / flight.dt_s) as usize;
     let mut run = Run {
         ranges: Vec::new(),
         modes: Vec::new(),
         rel_pos: Vec::new(),
     };
-    for k in 0..=steps {
-        let input = GuidanceInput {
-            rel_pos: uav.pos - target,
-            target_vel,
-            wind_vel,
-            uav,
-            limits,
-            dt_s: dt,
-        };
-        let cmd = law.command(&input);
+    // The step after the last sample is flown too, and not looked at.
+    flight.fly(uav, steps + 1, |input, cmd| {
         run.ranges.push(input.rel_pos.length());
         run.rel_pos.push(input.rel_pos);
         run.modes.push(cmd.mode);
-        if k < steps {
-            uav.step(&cmd, &limits, wind_vel, dt);
-            target += dt * target_vel;
-        }
-    }
+    });
     run
 }
 

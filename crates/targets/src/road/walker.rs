@@ -257,6 +257,17 @@ mod tests {
     use crate::RoadEdge;
     use rand::SeedableRng;
 
+    /// One straight street from the origin east to `length_m`.
+    fn street(length_m: f64, oneway: bool) -> Arc<RoadNetwork> {
+        let nodes = vec![DVec2::ZERO, DVec2::new(length_m, 0.0)];
+        let edge = RoadEdge {
+            from: 0,
+            to: 1,
+            oneway,
+        };
+        Arc::new(RoadNetwork::new(nodes, &[edge]).unwrap())
+    }
+
     fn motion() -> RoadMotion {
         RoadMotion {
             speed_min_m_s: 2.0,
@@ -366,17 +377,7 @@ mod tests {
 
     #[test]
     fn velocity_is_zero_once_stuck() {
-        let net = Arc::new(
-            RoadNetwork::new(
-                vec![DVec2::ZERO, DVec2::new(10.0, 0.0)],
-                &[RoadEdge {
-                    from: 0,
-                    to: 1,
-                    oneway: true,
-                }],
-            )
-            .unwrap(),
-        );
+        let net = street(10.0, true);
         let mut rng = Pcg64::seed_from_u64(1);
         let mut w = RoadWalker::new(net, DVec2::new(1.0, 0.0), motion(), &mut rng).unwrap();
         for _ in 0..20 {
@@ -388,17 +389,7 @@ mod tests {
 
     #[test]
     fn restarted_draws_as_its_constructor() {
-        let net = Arc::new(
-            RoadNetwork::new(
-                vec![DVec2::ZERO, DVec2::new(100.0, 0.0)],
-                &[RoadEdge {
-                    from: 0,
-                    to: 1,
-                    oneway: false,
-                }],
-            )
-            .unwrap(),
-        );
+        let net = street(100.0, false);
         let start = DVec2::new(30.0, 2.0);
         let proto =
             RoadWalker::new(net.clone(), start, motion(), &mut Pcg64::seed_from_u64(0)).unwrap();
@@ -433,17 +424,7 @@ mod tests {
 
     #[test]
     fn rejects_nan_start() {
-        let net = Arc::new(
-            RoadNetwork::new(
-                vec![DVec2::ZERO, DVec2::new(10.0, 0.0)],
-                &[RoadEdge {
-                    from: 0,
-                    to: 1,
-                    oneway: false,
-                }],
-            )
-            .unwrap(),
-        );
+        let net = street(10.0, false);
         let mut rng = Pcg64::seed_from_u64(1);
         assert!(matches!(
             RoadWalker::new(net, DVec2::NAN, motion(), &mut rng),
