@@ -28,8 +28,11 @@ use standoff_predict::{
     ReachLimits, ReachableModel, ReachableRegion, SensorModel, TargetPrior, choose_destination,
 };
 use standoff_targets::{
-    NcvParams, NearlyConstantVelocity, RoadEdge, RoadMotion, RoadNetwork, RoadWalker, TargetModel,
+    NcvParams, NearlyConstantVelocity, RoadMotion, RoadNetwork, RoadWalker, TargetModel,
 };
+
+#[path = "../../tests/it/grid.rs"]
+mod grid;
 
 /// Particles.
 pub const N: usize = 100_000;
@@ -50,30 +53,7 @@ pub struct Cycle {
 
 /// A 7 x 7 grid of two-way streets, 100 m blocks.
 pub fn grid_network() -> Arc<RoadNetwork> {
-    let k = 7;
-    let nodes: Vec<DVec2> = (0..k * k)
-        .map(|i| DVec2::new((i % k) as f64 * 100.0, (i / k) as f64 * 100.0))
-        .collect();
-    let mut edges = Vec::new();
-    for y in 0..k {
-        for x in 0..k {
-            let i = y * k + x;
-            if x + 1 < k {
-                edges.push(RoadEdge {
-                    from: i,
-                    to: i + 1,
-                    oneway: false,
-                });
-            }
-            if y + 1 < k {
-                edges.push(RoadEdge {
-                    from: i,
-                    to: i + k,
-                    oneway: false,
-                });
-            }
-        }
-    }
+    let (nodes, edges) = grid::grid(7, 100.0);
     Arc::new(RoadNetwork::new(nodes, &edges).expect("valid grid"))
 }
 

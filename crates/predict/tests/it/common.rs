@@ -6,32 +6,12 @@ use glam::DVec2;
 use standoff_geometry::segment_point_distance;
 use standoff_targets::{RoadEdge, RoadMotion, RoadNetwork};
 
+use crate::grid::grid;
+
 /// A `k x k` grid of two-way streets with `block_m` blocks, plus one one-way street
 /// leaving the top-right corner to the north-east (a one-way dead end).
 pub fn street_grid(k: usize, block_m: f64) -> Arc<RoadNetwork> {
-    let mut nodes: Vec<DVec2> = (0..k * k)
-        .map(|i| DVec2::new((i % k) as f64 * block_m, (i / k) as f64 * block_m))
-        .collect();
-    let mut edges = Vec::new();
-    for y in 0..k {
-        for x in 0..k {
-            let i = y * k + x;
-            if x + 1 < k {
-                edges.push(RoadEdge {
-                    from: i,
-                    to: i + 1,
-                    oneway: false,
-                });
-            }
-            if y + 1 < k {
-                edges.push(RoadEdge {
-                    from: i,
-                    to: i + k,
-                    oneway: false,
-                });
-            }
-        }
-    }
+    let (mut nodes, mut edges) = grid(k, block_m);
     let corner = k * k - 1;
     nodes.push(nodes[corner] + DVec2::new(0.7, 0.7) * block_m);
     edges.push(RoadEdge {

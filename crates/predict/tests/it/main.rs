@@ -3,5 +3,6 @@
 
 mod common;
 mod coverage_index;
+mod grid;
 mod predictor;
 mod prop4;

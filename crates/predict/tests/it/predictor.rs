@@ -2,6 +2,8 @@
 //! mass out of an empty field of view, resampling keeps the distribution, re-initialisation
 //! when every weight would vanish, determinism by seed, destination choice.
 
+use std::sync::Arc;
+
 use glam::DVec2;
 use rand::SeedableRng;
 use rand_pcg::Pcg64;
@@ -11,7 +13,7 @@ use standoff_predict::{
     ReachableModel, ReachableRegion, Reinitialisation, ScoringIndex, SensorModel, TargetPrior,
     choose_destination,
 };
-use standoff_targets::{RoadWalker, TargetModel};
+use standoff_targets::{RoadNetwork, RoadWalker, TargetModel};
 
 use crate::common::{motion, road_distance, street_grid};
 
@@ -31,6 +33,18 @@ fn prior(pos: DVec2, std: f64) -> TargetPrior {
     }
 }
 
+/// `n` road particles on `net` with the tests' motion, drawn about `pos` (`std` m per
+/// axis) from `rng`.
+fn road_particles(
+    net: &Arc<RoadNetwork>,
+    pos: DVec2,
+    std: f64,
+    n: usize,
+    rng: &mut Pcg64,
+) -> ParticlePredictor {
+    ParticlePredictor::road(net.clone(), motion(), &prior(pos, std), &config(n), rng).unwrap()
+}
+
 fn weight_in(pf: &ParticlePredictor, c: DVec2, r: f64) -> f64 {
     brute_force_weight_within(pf.positions(), pf.weights(), c, r)
 }
@@ -41,14 +55,7 @@ fn road_particles_stay_on_the_roads() {
     let mut rng = Pcg64::seed_from_u64(1);
     let mut target =
         RoadWalker::new(net.clone(), DVec2::new(150.0, 165.0), motion(), &mut rng).unwrap();
-    let mut pf = ParticlePredictor::road(
-        net.clone(),
-        motion(),
-        &prior(DVec2::new(150.0, 165.0), 30.0),
-        &config(2000),
-        &mut rng,
-    )
-    .unwrap();
+    let mut pf = road_particles(&net, DVec2::new(150.0, 165.0), 30.0, 2000, &mut rng);
     let sensor = SensorModel::new(60.0, 0.7, 3.0).unwrap();
     let mut reinits = 0;
     for step in 0..120 {
@@ -129,14 +136,7 @@ fn negative_information_on_roads_prefers_the_unseen_branch() {
     // nothing: the mass goes to the others.
     let net = street_grid(3, 100.0);
     let mut rng = Pcg64::seed_from_u64(3);
-    let mut pf = ParticlePredictor::road(
-        net,
-        motion(),
-        &prior(DVec2::new(100.0, 100.0), 1.0),
-        &config(5000),
-        &mut rng,
-    )
-    .unwrap();
+    let mut pf = road_particles(&net, DVec2::new(100.0, 100.0), 1.0, 5000, &mut rng);
     for _ in 0..4 {
         pf.predict(1.0, &mut rng);
     }
@@ -190,14 +190,7 @@ fn resampling_keeps_the_distribution() {
 fn reinitialises_when_all_weights_would_vanish() {
     let net = street_grid(4, 100.0);
     let mut rng = Pcg64::seed_from_u64(5);
-    let mut pf = ParticlePredictor::road(
-        net.clone(),
-        motion(),
-        &prior(DVec2::new(0.0, 0.0), 5.0),
-        &config(1000),
-        &mut rng,
-    )
-    .unwrap();
+    let mut pf = road_particles(&net, DVec2::new(0.0, 0.0), 5.0, 1000, &mut rng);
     // A detection 300 m from every particle.
     let sensor = SensorModel::new(80.0, 1.0, 3.0).unwrap();
     let z = DVec2::new(300.0, 200.0);
@@ -241,14 +234,7 @@ fn run(seed: u64) -> (Vec<DVec2>, Vec<f64>, Vec<DVec2>) {
     let mut rng = Pcg64::seed_from_u64(seed);
     let mut target =
         RoadWalker::new(net.clone(), DVec2::new(160.0, 150.0), motion(), &mut rng).unwrap();
-    let mut pf = ParticlePredictor::road(
-        net,
-        motion(),
-        &prior(DVec2::new(160.0, 150.0), 10.0),
-        &config(300),
-        &mut rng,
-    )
-    .unwrap();
+    let mut pf = road_particles(&net, DVec2::new(160.0, 150.0), 10.0, 300, &mut rng);
     let sensor = SensorModel::new(70.0, 0.8, 3.0).unwrap();
     let limits = ReachLimits {
         speed_min_m_s: 10.0,
@@ -289,14 +275,7 @@ fn same_seed_same_result() {
 fn planner_choice_equals_brute_force_choice() {
     let net = street_grid(4, 100.0);
     let mut rng = Pcg64::seed_from_u64(6);
-    let mut pf = ParticlePredictor::road(
-        net,
-        motion(),
-        &prior(DVec2::new(150.0, 100.0), 20.0),
-        &config(5000),
-        &mut rng,
-    )
-    .unwrap();
+    let mut pf = road_particles(&net, DVec2::new(150.0, 100.0), 20.0, 5000, &mut rng);
     for _ in 0..3 {
         pf.predict(1.0, &mut rng);
     }
@@ -348,14 +327,7 @@ fn planner_choice_equals_brute_force_choice() {
 fn planner_skips_the_index_when_every_view_holds_the_whole_cloud() {
     let net = street_grid(4, 100.0);
     let mut rng = Pcg64::seed_from_u64(7);
-    let mut pf = ParticlePredictor::road(
-        net,
-        motion(),
-        &prior(DVec2::new(150.0, 100.0), 2.0),
-        &config(2000),
-        &mut rng,
-    )
-    .unwrap();
+    let mut pf = road_particles(&net, DVec2::new(150.0, 100.0), 2.0, 2000, &mut rng);
     pf.predict(1.0, &mut rng);
     let limits = ReachLimits {
         speed_min_m_s: 10.0,
@@ -394,14 +366,7 @@ fn planner_uses_the_grid_for_road_particles_on_many_edges() {
     // than the per-edge index takes.
     let net = street_grid(12, 50.0);
     let mut rng = Pcg64::seed_from_u64(12);
-    let pf = ParticlePredictor::road(
-        net,
-        motion(),
-        &prior(DVec2::new(275.0, 275.0), 200.0),
-        &config(20_000),
-        &mut rng,
-    )
-    .unwrap();
+    let pf = road_particles(&net, DVec2::new(275.0, 275.0), 200.0, 20_000, &mut rng);
     let limits = ReachLimits {
         speed_min_m_s: 10.0,
         speed_max_m_s: 14.0,
