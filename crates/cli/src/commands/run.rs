@@ -85,7 +85,7 @@ impl RunProgress {
         match &self.bar {
             Some(bar) => bar.set_position(k),
             None if shows_bar(self.terminal, self.start.elapsed()) => {
-                let bar = ProgressBar::new(self.steps);
+                let bar = ProgressBar::new(self.steps).with_elapsed(self.start.elapsed());
                 if let Ok(style) = ProgressStyle::with_template(
                     "run {bar:30} {pos}/{len} steps {elapsed} (eta {eta})",
                 ) {

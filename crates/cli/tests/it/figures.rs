@@ -173,7 +173,32 @@ fn figures_writes_every_file_with_the_library_numbers() {
             .as_f64()
             .unwrap();
         assert_eq!(num(row, "distance_efficiency"), lib, "{law} rho {rho}");
+        // Definition (b): TVFG commanded to LVFG's settled orbit, arrival within 1 m of it
+        // as for LVFG; LVFG's run is the same under both definitions.
+        let same_orbit = if law == "tvfg" {
+            fig06_scenario(law, rho)
+                .replace(
+                    "standoff_radius_m = 30.0",
+                    &format!("standoff_radius_m = {}", 30.0 + asb_lvfg(30.0, 14.0, 1.0)),
+                )
+                .replace(
+                    &format!("orbit_tolerance_m = {}", asb_lvfg(30.0, 14.0, 1.0) + 1.0),
+                    "orbit_tolerance_m = 1",
+                )
+        } else {
+            fig06_scenario(law, rho)
+        };
+        let lib = library_metrics(&same_orbit)["efficiency"].as_f64().unwrap();
+        assert_eq!(
+            num(row, "distance_efficiency_same_orbit"),
+            lib,
+            "{law} rho {rho} (b)"
+        );
     }
+    assert!(
+        report.contains("(a) TVFG commanded to R = 30 m") && report.contains("(b) same orbit"),
+        "{report}"
+    );
 }
 
 #[test]

@@ -206,12 +206,13 @@ fn fig06_07_table() -> String {
                 |c| format!("{:.3}", c[4].parse::<f64>().unwrap_or(f64::NAN)),
             )
     };
+    // Both definitions of the fig06 comparison, (a) and (b).
     let ratio_line = notes
         .lines()
-        .find(|l| l.contains("mean LVFG/TVFG ratio"))
-        .unwrap_or("")
-        .trim()
-        .to_owned();
+        .filter(|l| l.contains("mean LVFG/TVFG ratio"))
+        .map(str::trim)
+        .collect::<Vec<_>>()
+        .join("\n\nfig06: ");
     format!(
         "| quantity | paper | Prop. 3 closed form | measured (`standoff figures`) |\n\
          | --- | ---: | ---: | ---: |\n\
