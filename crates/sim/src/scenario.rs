@@ -338,8 +338,9 @@ pub(crate) struct Prediction {
     /// The settings as given.
     pub(crate) settings: PredictorSettings,
     /// The particles the predict crate accepted, drawn about the target's start; every run
-    /// restarts them from the run's target state (`ParticlePredictor::restarted`).
-    pub(crate) particles: ParticlePredictor,
+    /// restarts them from the run's target state (`ParticlePredictor::restarted`). Shared:
+    /// a clone of the scenario (one per sweep run) copies no particles.
+    pub(crate) particles: Arc<ParticlePredictor>,
     /// Each UAV's sensor, in UAV order.
     pub(crate) sensors: Vec<SensorModel>,
 }

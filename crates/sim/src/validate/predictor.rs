@@ -129,7 +129,7 @@ impl Checker<'_> {
                 Err(e) => self.problem(p, format!("for uavs[{i}]: {e}")),
             }
         }
-        let particles = particles?;
+        let particles = Arc::new(particles?);
         (sensors.len() == uavs.len()).then_some(Prediction {
             settings,
             particles,
