@@ -379,7 +379,9 @@ pub struct MetricsSettings {
     pub orbit_tolerance_m: f64,
 }
 
-/// A validated scenario, ready for [`crate::run`].
+/// A validated scenario, ready for [`crate::run`]: besides the settings it holds the target
+/// model, the particles and the sensors that the constructors of standoff-targets and
+/// standoff-predict accepted at validation, so a run has nothing left that could fail.
 #[derive(Debug, Clone)]
 pub struct Scenario {
     /// Scenario name (the file's `name`, default the file stem).

@@ -1,4 +1,5 @@
-//! Validation of `[predictor]`: particle counts, motion, and a trial construction.
+//! Validation of `[predictor]`: particle counts and motion, then the particles and each
+//! UAV's sensor, built once by the predict crate for every run.
 
 use std::sync::Arc;
 
