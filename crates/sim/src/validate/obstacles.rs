@@ -40,9 +40,12 @@ impl Checker<'_> {
         }
         let a = avoidance.unwrap_or_default();
         let ap = KeyPath::root().key("avoidance");
-        let planner = self
-            .keyed_or(a.planner.as_deref(), &ap.key("planner"), PlannerKind::Exact)
-            .map(PlannerKind::planner);
+        let planner = match a.planner.as_deref() {
+            None => Some(Planner::default()),
+            Some(key) => self
+                .keyed(key, &ap.key("planner"))
+                .map(PlannerKind::planner),
+        };
         let margin = match a.safety_margin_m {
             None => Some(None),
             Some(m) => self
