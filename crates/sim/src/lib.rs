@@ -74,6 +74,7 @@
 mod avoid;
 mod error;
 mod file;
+mod guard;
 pub mod limits;
 mod locate;
 mod metrics;

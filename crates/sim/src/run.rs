@@ -37,6 +37,7 @@ use standoff_targets::{TargetModel, TargetState};
 
 use crate::RunResult;
 use crate::avoid::{Aim, Avoider};
+use crate::guard::{Guard, Unguarded};
 use crate::metrics::MetricsAcc;
 use crate::plot::{ObstacleOutline, PlotData, UavPath};
 use crate::scenario::{Flag, LawKind, Scenario, UavConfig};
@@ -69,6 +70,10 @@ struct UavRun<'a> {
     modes: standoff_guidance::plus::ModeTally,
     tracker: Option<Tracker>,
     avoider: Option<Avoider>,
+    /// With obstacles: the guard that keeps a verified escape (see [`crate::guard`]).
+    guard: Option<Guard>,
+    /// Smallest clearance of a flown segment (m) and the time its segment started.
+    worst_clearance: Option<(f64, f64)>,
 }
 
 /// Runs `scenario` to the end and returns its summary, trajectory and plot data.
@@ -145,8 +150,16 @@ pub fn run(scenario: &Scenario) -> RunResult {
             tracker,
             avoider: scenario.obstacles.as_ref().map(|o| {
                 let cycle_s = sim.planning_every_steps as f64 * dt_s;
-                Avoider::new(o.margin_for(cfg, dt_s), cfg.limits.speed_max_m_s * cycle_s)
+                Avoider::new(
+                    o.margin_for(cfg, dt_s, wind_vel.length()),
+                    cfg.limits.speed_max_m_s * cycle_s,
+                )
             }),
+            guard: scenario
+                .obstacles
+                .as_ref()
+                .map(|_| Guard::new(cfg.limits, wind_vel, dt_s)),
+            worst_clearance: None,
         });
     }
     let every = sim.record_every_steps.max(1);
@@ -206,6 +219,16 @@ pub fn run(scenario: &Scenario) -> RunResult {
                 }
                 _ => steered_command(u.law.as_ref(), steer, u.cfg, u.state, wind_vel, dt_s),
             };
+            // Last: the guard keeps a verified escape from the no-fly zones, whatever the
+            // command above.
+            let cmd = match (u.guard.as_mut(), scenario.obstacles.as_ref()) {
+                (Some(guard), Some(obstacles)) => {
+                    let (cmd, overridden) = guard.filter(&obstacles.field, t_s, u.state, cmd);
+                    avoiding |= overridden;
+                    cmd
+                }
+                _ => cmd,
+            };
             let in_fov = u.acc.sample(t_s, range_m, cmd.feasible);
             u.modes.record(cmd.mode);
             if record {
@@ -235,6 +258,9 @@ pub fn run(scenario: &Scenario) -> RunResult {
                         .field
                         .segment_clearance_m(before, u.state.pos, t_s);
                     u.acc.clearance(c);
+                    if c.is_finite() && u.worst_clearance.is_none_or(|(w, _)| c < w) {
+                        u.worst_clearance = Some((c, t_s));
+                    }
                 }
             }
         }
@@ -337,12 +363,48 @@ impl TargetModel for Parked {
     fn advance(&mut self, _dt_s: f64, _rng: &mut Pcg64) {}
 }
 
+/// The warning for a UAV that had no verified escape from the no-fly zones at some sample,
+/// or that entered one (the guard makes the second imply the first).
+fn obstacle_warning(u: &UavRun<'_>) -> Option<String> {
+    let name = &u.cfg.name;
+    let entered = u
+        .worst_clearance
+        .filter(|&(c, _)| c < 0.0)
+        .map(|(c, t)| format!("; it entered an obstacle by {:.1} m at t = {t} s", -c));
+    let guard = u.guard.as_ref();
+    match (guard.and_then(|g| g.unguarded), entered) {
+        (None, None) => None,
+        (Some((t, why)), entered) => {
+            let why = match why {
+                Unguarded::Start => {
+                    "its start is too close to a no-fly zone for any escape".to_owned()
+                }
+                Unguarded::Appeared => format!(
+                    "a no-fly zone appeared too close for any escape; one appearing at least \
+                     {:.0} m away cannot do this",
+                    guard.map_or(0.0, Guard::reach_m)
+                ),
+                Unguarded::Later => "it lost every escape".to_owned(),
+            };
+            Some(format!(
+                "{name}: no verified escape from the no-fly zones from t = {t} s ({why}); \
+                 the flown path is not guaranteed to keep out of them{}",
+                entered.unwrap_or_default()
+            ))
+        }
+        (None, Some(entered)) => Some(format!("{name}: obstacle clearance not kept{entered}")),
+    }
+}
+
 /// A UAV's validation flags plus [`Flag::OrbitInfeasible`] when its law left the requested
 /// orbit (a tlvfg-plus fallback).
 fn uav_flags(u: &UavRun<'_>) -> Vec<Flag> {
     let mut flags = u.cfg.flags.clone();
     if u.modes.total() > u.modes.nominal {
         flags.push(Flag::OrbitInfeasible);
+    }
+    if obstacle_warning(u).is_some() {
+        flags.push(Flag::ObstacleUnavoidable);
     }
     flags.sort();
     flags
@@ -358,6 +420,7 @@ fn finish(
         uavs.iter()
             .filter_map(|u| u.modes.sentence(&u.cfg.name, u.cfg.standoff_radius_m)),
     );
+    warnings.extend(uavs.iter().filter_map(obstacle_warning));
     let sim = &scenario.sim;
     let uav_summaries: Vec<UavSummary> = uavs
         .iter()

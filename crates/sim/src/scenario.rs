@@ -65,6 +65,10 @@ pub enum Flag {
     /// fell back (tlvfg-plus: adapted radius, station keeping or minimum drift; the summary's
     /// warnings say what it did and for how long).
     OrbitInfeasible,
+    /// Found while running: at some sample the obstacle guard had no verified escape from
+    /// the no-fly zones (a start or an appearing zone too close, or wind the UAV cannot
+    /// fly against), or a flown segment entered an obstacle; the warnings say when.
+    ObstacleUnavoidable,
 }
 
 impl Flag {
@@ -74,6 +78,7 @@ impl Flag {
             Self::StandoffRadiusBelowTurnRadius => "standoff_radius_below_turn_radius",
             Self::WindAtOrAboveAirspeed => "wind_at_or_above_airspeed",
             Self::OrbitInfeasible => "orbit_infeasible",
+            Self::ObstacleUnavoidable => "obstacle_unavoidable",
         }
     }
 }
@@ -280,16 +285,20 @@ pub struct ObstacleSettings {
     /// The path planner (exact tangent graph by default, or the paper's MEO search).
     pub planner: standoff_obstacles::Planner,
     /// Inflation of the obstacles' bounding circles before planning (m); `None`: each UAV's
-    /// [`standoff_obstacles::safety_margin_m`] at its maximum speed and turn limit.
+    /// [`standoff_obstacles::safety_margin_m`] at its maximum speed and turn limit, plus
+    /// [`standoff_obstacles::wind_margin_m`] for the scenario's wind.
     pub safety_margin_m: Option<f64>,
 }
 
 impl ObstacleSettings {
-    /// The inflation used for `uav` with sample period `dt_s` (m).
-    pub fn margin_for(&self, uav: &UavConfig, dt_s: f64) -> f64 {
+    /// The inflation used for `uav` with sample period `dt_s` in a wind of
+    /// `wind_speed_m_s` (m).
+    pub fn margin_for(&self, uav: &UavConfig, dt_s: f64, wind_speed_m_s: f64) -> f64 {
         self.safety_margin_m.unwrap_or_else(|| {
             let v = uav.limits.speed_max_m_s;
-            standoff_obstacles::safety_margin_m(v, uav.limits.turn_rate_limit_rad_s(v), dt_s)
+            let w = uav.limits.turn_rate_limit_rad_s(v);
+            standoff_obstacles::safety_margin_m(v, w, dt_s)
+                + standoff_obstacles::wind_margin_m(wind_speed_m_s, w)
         })
     }
 }

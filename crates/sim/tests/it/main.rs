@@ -3,6 +3,7 @@
 
 mod common;
 mod determinism;
+mod obstacle_safety;
 mod predictor;
 mod prop3;
 mod random_scenarios;
