@@ -319,7 +319,7 @@ impl Guard {
         // The nominal command, if it keeps an escape.
         let mut next = state;
         next.step(&nominal, &self.limits, self.wind_vel, self.dt_s);
-        if self.segment_clear(state.pos, next.pos, &known) {
+        if segment_clearance(state.pos, next.pos, &known, GUARD_CLEARANCE_M) >= GUARD_CLEARANCE_M {
             let backup = self.search(next, &known, true);
             if backup != Backup::None {
                 self.backup = backup;
@@ -334,17 +334,25 @@ impl Guard {
             },
             Backup::None => None,
         };
-        let Some(mut e) = escape else {
-            // No verified escape (flagged): fly the nominal command.
-            self.unguarded.get_or_insert((t_s, Unguarded::Later));
-            self.backup = Backup::None;
+        let best = || {
+            // No verified escape (flagged): the least bad one.
+            self.best_effort(state, &known)
+        };
+        let Some(mut e) = escape.or_else(best) else {
             return (nominal, false);
         };
+        if escape.is_none() {
+            self.unguarded.get_or_insert((t_s, Unguarded::Later));
+        }
         let cmd = self.command(e, nominal);
         let mut after = state;
         after.step(&cmd, &self.limits, self.wind_vel, self.dt_s);
         self.advance(&mut e, after.heading_rad);
-        self.backup = Backup::Escape(e);
+        self.backup = if escape.is_some() {
+            Backup::Escape(e)
+        } else {
+            Backup::None
+        };
         self.overrides += 1;
         (cmd, true)
     }
@@ -400,6 +408,16 @@ impl Guard {
         if allow_free && self.is_free(state.pos, known) {
             return Backup::Free;
         }
+        self.candidates(state)
+            .into_iter()
+            .find(|&e| self.verify(e, state, known))
+            .map_or(Backup::None, Backup::Escape)
+    }
+
+    /// Every escape from `state`: each loop at each phase, each ray heading a whole number
+    /// of turn steps to either side (up to a half turn), smallest turn first (loops before
+    /// rays on ties).
+    fn candidates(&self, state: UavState) -> Vec<Escape> {
         let mut candidates: Vec<(f64, Escape)> = Vec::new();
         for (l, lp) in self.loops.iter().enumerate() {
             for (p, &h) in lp.headings_rad.iter().enumerate() {
@@ -438,19 +456,30 @@ impl Guard {
                 }
             }
         }
-        // Smallest turn first; the sort is stable, so loops before rays on ties.
         candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
-        candidates
-            .into_iter()
-            .map(|(_, e)| e)
-            .find(|&e| self.verify(e, state, known))
-            .map_or(Backup::None, Backup::Escape)
+        candidates.into_iter().map(|(_, e)| e).collect()
     }
 
     /// Whether escape `e` flown from `state` keeps [`GUARD_CLEARANCE_M`] from every known
-    /// obstacle forever: the entry turn and one full loop period, or the entry turn and the
-    /// ray beyond it.
-    fn verify(&self, mut e: Escape, state: UavState, known: &[&Obstacle]) -> bool {
+    /// obstacle forever.
+    fn verify(&self, e: Escape, state: UavState, known: &[&Obstacle]) -> bool {
+        self.clearance(e, state, known, GUARD_CLEARANCE_M, GUARD_CLEARANCE_M) >= GUARD_CLEARANCE_M
+    }
+
+    /// The smallest clearance (m) from the known obstacles of escape `e` flown from `state`
+    /// forever: the entry turn and one full loop period, or the entry turn and the ray beyond
+    /// it. Stops as soon as it falls below `floor` (the value returned is then below `floor`
+    /// but not necessarily the smallest). `-inf` for an escape that does not settle into its
+    /// loop or ray. Exact from the real shapes below `exact_below` (see
+    /// [`segment_clearance`]).
+    fn clearance(
+        &self,
+        mut e: Escape,
+        state: UavState,
+        known: &[&Obstacle],
+        floor: f64,
+        exact_below: f64,
+    ) -> f64 {
         let mut s = state;
         let dummy = GuidanceCommand {
             heading_rad: 0.0,
@@ -463,61 +492,90 @@ impl Guard {
             Terminal::Loop(l) => self.loops[l].headings_rad.len(),
             Terminal::Ray { .. } => 0,
         };
+        let mut worst = f64::INFINITY;
         let mut entered = false;
         let mut loop_steps = 0;
         for _ in 0..self.entry_steps + period + 1 {
             let cmd = self.command(e, dummy);
             let before = s.pos;
             s.step(&cmd, &self.limits, self.wind_vel, self.dt_s);
-            if !self.segment_clear(before, s.pos, known) {
-                return false;
+            worst = worst.min(segment_clearance(before, s.pos, known, exact_below));
+            if worst < floor {
+                return worst;
             }
             let reached = self.advance(&mut e, s.heading_rad);
             match e.terminal {
                 Terminal::Ray { .. } if reached => {
                     let ground = cmd.speed_m_s * heading_vec(s.heading_rad) + self.wind_vel;
-                    return self.ray_clear(s.pos, ground, known);
+                    return worst.min(ray_clearance(s.pos, ground, known));
                 }
                 Terminal::Ray { .. } => {}
                 Terminal::Loop(_) if entered => {
                     if !reached {
-                        return false; // a loop step must reach its heading
+                        return f64::NEG_INFINITY; // a loop step must reach its heading
                     }
                     loop_steps += 1;
                     if loop_steps == period {
-                        return true;
+                        return worst;
                     }
                 }
                 Terminal::Loop(_) => entered = reached,
             }
         }
-        false
+        f64::NEG_INFINITY
     }
 
-    /// Whether the segment `a`-`b` keeps [`GUARD_CLEARANCE_M`] from every known obstacle.
-    fn segment_clear(&self, a: DVec2, b: DVec2, known: &[&Obstacle]) -> bool {
-        known.iter().all(|o| {
-            let c = o.bounding_circle();
-            segment_point_distance(a, b, c.center) - c.radius >= GUARD_CLEARANCE_M
-                || o.signed_distance_to_segment(a, b) >= GUARD_CLEARANCE_M
-        })
+    /// Without a verified escape: the candidate from `state` whose smallest clearance is the
+    /// largest (the least bad way on), `None` only without any candidate.
+    fn best_effort(&self, state: UavState, known: &[&Obstacle]) -> Option<Escape> {
+        let mut best: Option<(f64, Escape)> = None;
+        for e in self.candidates(state) {
+            let floor = best.map_or(f64::NEG_INFINITY, |(c, _)| c);
+            let c = self.clearance(e, state, known, floor, f64::INFINITY);
+            if best.is_none_or(|(b, _)| c > b) {
+                best = Some((c, e));
+            }
+        }
+        best.map(|(_, e)| e)
     }
+}
 
-    /// Whether the ray from `from` along `dir` keeps the clearance from every known
-    /// obstacle's bounding circle (a zero `dir` is the point `from`).
-    fn ray_clear(&self, from: DVec2, dir: DVec2, known: &[&Obstacle]) -> bool {
-        known.iter().all(|o| {
+/// The smallest signed clearance (m) of the segment `a`-`b` from the known obstacles: from
+/// the real shapes where their bounding circles come closer than `exact_below`, else the
+/// bounding circles' clearance (a lower bound, `>= exact_below`).
+fn segment_clearance(a: DVec2, b: DVec2, known: &[&Obstacle], exact_below: f64) -> f64 {
+    let mut worst = f64::INFINITY;
+    for o in known {
+        let c = o.bounding_circle();
+        let bound = segment_point_distance(a, b, c.center) - c.radius;
+        if bound >= worst {
+            continue;
+        }
+        worst = if bound < exact_below {
+            worst.min(o.signed_distance_to_segment(a, b))
+        } else {
+            bound
+        };
+    }
+    worst
+}
+
+/// The smallest clearance (m) of the ray from `from` along `dir` from the known obstacles'
+/// bounding circles (conservative for other shapes; a zero `dir` is the point `from`).
+fn ray_clearance(from: DVec2, dir: DVec2, known: &[&Obstacle]) -> f64 {
+    known
+        .iter()
+        .map(|o| {
             let c = o.bounding_circle();
-            let to = c.center - from;
             let len2 = dir.length_squared();
             let t = if len2 > 0.0 {
-                (to.dot(dir) / len2).max(0.0)
+                ((c.center - from).dot(dir) / len2).max(0.0)
             } else {
                 0.0
             };
-            (from + t * dir).distance(c.center) - c.radius >= GUARD_CLEARANCE_M
+            (from + t * dir).distance(c.center) - c.radius
         })
-    }
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// Distance (m) from `p` to the segment `a`-`b`.

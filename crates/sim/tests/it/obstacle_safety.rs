@@ -13,6 +13,7 @@
 //! the counts are in `docs/testing.md`.
 
 use std::fmt::Write as _;
+use std::fs;
 use std::path::{Path, PathBuf};
 
 use rand::{Rng, SeedableRng};
@@ -263,4 +264,97 @@ fn tlvfg_never_enters_a_no_fly_zone() {
 fn tlvfg_plus_never_enters_a_no_fly_zone() {
     let (within, beyond, _) = sweep("tlvfg-plus", 3);
     assert!(within > CASES_PER_LAW / 2 && beyond > 0);
+}
+
+/// The obstacle scenarios shipped in `scenarios/`.
+const SHIPPED: [&str; 5] = [
+    "fig15a",
+    "fig15b",
+    "obstacle-appears",
+    "obstacle-on-orbit",
+    "obstacle-polygon",
+];
+
+/// Every shipped obstacle scenario flown in wind of 0-5 m/s toward 8 directions keeps every
+/// flown segment out of the obstacles and raises no flag, except where a zone appears too
+/// close to be avoided, which must be flagged as such; the worst clearance per scenario is
+/// the `obstacle-wind` table of docs/results.md (rewritten with STANDOFF_UPDATE_RESULTS=1).
+#[test]
+fn shipped_obstacle_scenarios_hold_in_wind_from_every_direction() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let mut table = String::from(
+        "| scenario | law | runs | worst min_obstacle_clearance_m | at wind | calm | flagged runs |\n\
+         | --- | --- | ---: | ---: | --- | ---: | --- |\n",
+    );
+    for name in SHIPPED {
+        let file = root.join("scenarios").join(format!("{name}.toml"));
+        let text = fs::read_to_string(&file).unwrap();
+        assert!(!text.contains("[wind]"), "{name} has its own wind");
+        let (mut worst, mut at, mut calm, mut runs) = (f64::INFINITY, String::new(), 0.0, 0);
+        let (mut law, mut flagged) = (String::new(), Vec::new());
+        for speed in 0..=5 {
+            for toward in (0..8).map(|i| i * 45) {
+                if speed == 0 && toward > 0 {
+                    continue;
+                }
+                let wind = format!("{speed} m/s toward {toward} deg");
+                let windy =
+                    format!("{text}\n[wind]\nspeed_m_s = {speed}.0\ntoward_deg = {toward}.0\n");
+                let scenario = standoff_sim::parse_scenario(&windy, &file).unwrap();
+                let result = standoff_sim::run(&scenario);
+                runs += 1;
+                let s = &result.summary;
+                let flag = s.flags.contains(&standoff_sim::Flag::ObstacleUnavoidable);
+                for u in &s.uavs {
+                    law.clone_from(&u.law);
+                    let c = u.metrics.min_obstacle_clearance_m.unwrap();
+                    if flag {
+                        // Only a zone appearing too close to the UAV may do this.
+                        assert!(
+                            s.warnings.iter().any(|w| w.contains("appeared too close")),
+                            "{name} in {wind}: {:?}",
+                            s.warnings
+                        );
+                        flagged.push(format!("{wind}: {c:.3} m"));
+                    } else {
+                        assert!(c >= 0.0, "{name} in {wind}: {c} m without the flag");
+                    }
+                    if speed == 0 {
+                        calm = c;
+                    }
+                    if c < worst {
+                        worst = c;
+                        at.clone_from(&wind);
+                    }
+                }
+            }
+        }
+        let flagged = if flagged.is_empty() {
+            "none".to_owned()
+        } else {
+            flagged.join("; ")
+        };
+        let _ = writeln!(
+            table,
+            "| {name} | {law} | {runs} | {worst:.3} | {at} | {calm:.3} | {flagged} |"
+        );
+    }
+    let path = root.join("docs/results.md");
+    let mut doc = fs::read_to_string(&path).unwrap();
+    let (begin, end) = (
+        "<!-- measured:obstacle-wind -->\n",
+        "<!-- /measured:obstacle-wind -->",
+    );
+    let (b, e) = (
+        doc.find(begin).unwrap() + begin.len(),
+        doc.find(end).unwrap(),
+    );
+    if doc[b..e] != table {
+        assert!(
+            std::env::var_os("STANDOFF_UPDATE_RESULTS").is_some(),
+            "docs/results.md block obstacle-wind differs from the measured values:\n{table}"
+        );
+        doc.replace_range(b..e, &table);
+        fs::write(&path, doc).unwrap();
+    }
 }
