@@ -100,37 +100,39 @@ impl HoldLoop {
         ccw: bool,
     ) -> Option<Self> {
         let w = wind_vel.length();
-        let a = max_turn_rad.min(PI) * (1.0 - 1e-9);
+        let a = max_turn_rad.min(PI);
         if !(speed_m_s > 0.0 && w.is_finite() && w < speed_m_s && a > 0.0 && dt_s > 0.0) {
             return None;
         }
         let ratio = w / speed_m_s;
-        let k = (PI / a).ceil();
-        let big_k = (TAU / a).ceil().max(2.0);
-        let m = ((big_k * ratio / (1.0 - ratio) - k + 2.0) / 2.0)
-            .ceil()
-            .max(1.0);
-        let period = 2.0 * m + k + big_k - 2.0;
-        if period.is_nan() || period > MAX_LOOP_STEPS as f64 {
-            return None;
+        // Whole step counts, with a little slack so that a turn limit dividing pi exactly
+        // gives the exact count (a heading change equal to the limit is flown exactly).
+        let count = |x: f64| (x - 1e-9).ceil().max(1.0);
+        let big_k = count(TAU / a).max(2.0);
+        let k_max = count(PI / a);
+        // The shortest period over the turn counts k through upwind that have a root.
+        let mut best: Option<(f64, usize, usize, f64)> = None; // (period, k, m, beta_max)
+        let mut k = 1.0;
+        while k <= k_max {
+            let m = ((big_k * ratio / (1.0 - ratio) - k + 2.0) / 2.0)
+                .ceil()
+                .max(1.0);
+            let period = 2.0 * m + k + big_k - 2.0;
+            let beta_max = (k * a / 2.0).min(FRAC_PI_2);
+            if period <= MAX_LOOP_STEPS as f64
+                && best.is_none_or(|b| period < b.0)
+                && closure(m as usize, k as usize, big_k as usize, ratio, beta_max) < 0.0
+            {
+                best = Some((period, k as usize, m as usize, beta_max));
+            }
+            k += 1.0;
         }
-        let (k, big_k, m) = (k as usize, big_k as usize, m as usize);
-        let rel = |beta: f64| -> Vec<f64> {
-            let mut phi = Vec::with_capacity(2 * m + k + big_k);
-            phi.extend(std::iter::repeat_n(-beta, m));
-            phi.extend((1..k).map(|j| -beta + 2.0 * beta * j as f64 / k as f64));
-            phi.extend(std::iter::repeat_n(beta, m));
-            phi.extend((1..big_k).map(|j| beta + (TAU - 2.0 * beta) * j as f64 / big_k as f64));
-            phi
-        };
-        let closure = |beta: f64| -> f64 {
-            let phi = rel(beta);
-            phi.iter().map(|p| p.cos()).sum::<f64>() - phi.len() as f64 * ratio
-        };
-        let (mut lo, mut hi) = (0.0, FRAC_PI_2);
+        let (_, k, m, beta_max) = best?;
+        let big_k = big_k as usize;
+        let (mut lo, mut hi) = (0.0, beta_max);
         for _ in 0..80 {
             let mid = 0.5 * (lo + hi);
-            if closure(mid) >= 0.0 {
+            if closure(m, k, big_k, ratio, mid) >= 0.0 {
                 lo = mid;
             } else {
                 hi = mid;
@@ -138,7 +140,7 @@ impl HoldLoop {
         }
         let upwind = if w > 0.0 { (-wind_vel).to_angle() } else { 0.0 };
         let sign = if ccw { 1.0 } else { -1.0 };
-        let headings_rad: Vec<f64> = rel(0.5 * (lo + hi))
+        let headings_rad: Vec<f64> = relative_headings(m, k, big_k, 0.5 * (lo + hi))
             .into_iter()
             .map(|p| wrap_angle(upwind + sign * p))
             .collect();
@@ -160,6 +162,24 @@ impl HoldLoop {
             closure_m: pos.length(),
         })
     }
+}
+
+/// One period of the loop's headings relative to upwind (rad): `m` at `-beta`, `k - 1`
+/// turning through upwind, `m` at `+beta`, `big_k - 1` turning through downwind.
+fn relative_headings(m: usize, k: usize, big_k: usize, beta: f64) -> Vec<f64> {
+    let mut phi = Vec::with_capacity(2 * m + k + big_k);
+    phi.extend(std::iter::repeat_n(-beta, m));
+    phi.extend((1..k).map(|j| -beta + 2.0 * beta * j as f64 / k as f64));
+    phi.extend(std::iter::repeat_n(beta, m));
+    phi.extend((1..big_k).map(|j| beta + (TAU - 2.0 * beta) * j as f64 / big_k as f64));
+    phi
+}
+
+/// Along-wind closure of [`relative_headings`] in units of one step's air displacement:
+/// `sum cos(phi_j) - P W / V`; zero for a closed loop.
+fn closure(m: usize, k: usize, big_k: usize, ratio: f64, beta: f64) -> f64 {
+    let phi = relative_headings(m, k, big_k, beta);
+    phi.iter().map(|p| p.cos()).sum::<f64>() - phi.len() as f64 * ratio
 }
 
 /// How a backup ends.
@@ -615,7 +635,7 @@ mod tests {
                     let n = lp.headings_rad.len();
                     for j in 0..n {
                         let d = wrap_angle(lp.headings_rad[(j + 1) % n] - lp.headings_rad[j]);
-                        assert!(d.abs() <= a, "step {j}: turn {d} > {a}");
+                        assert!(d.abs() <= a * (1.0 + 1e-8), "step {j}: turn {d} > {a}");
                         assert!(if ccw { d >= -1e-12 } else { d <= 1e-12 });
                     }
                     assert!(lp.diameter_m > 0.0 && lp.diameter_m.is_finite());
@@ -700,5 +720,46 @@ mod tests {
         };
         g.filter(&f, 0.0, s, cmd);
         assert_eq!(g.unguarded, Some((0.0, Unguarded::Start)));
+    }
+}
+
+#[cfg(test)]
+mod start_condition {
+    use super::*;
+
+    /// The start condition of `docs/obstacles.md`, derived: from any heading, the loop phase
+    /// nearest to it is one step away (the loop's headings go round in steps within the turn
+    /// limit), so the escape "enter the loop there and hold it" keeps within
+    /// `(V + W) dt + D` (D the loop's diameter) of the start. That is at most two safety
+    /// margins (one outside the inflated zone) everywhere in the stated conditions: wind up to
+    /// half the airspeed, turn limits 10-90 deg/s, samples of 0.1-2 s, airspeeds 5-40 m/s; so
+    /// a start `2 m + GUARD_CLEARANCE_M` from every obstacle has a verified escape.
+    #[test]
+    fn a_start_one_margin_outside_the_inflated_zones_has_an_escape() {
+        let mut worst: f64 = 0.0;
+        for v in [5.0, 10.0, 14.0, 20.0, 40.0] {
+            for turn_deg in [10.0, 15.0, 20.0, 30.0, 45.0, 60.0, 90.0] {
+                for ratio in [0.0, 0.1, 0.25, 0.4, 0.5] {
+                    for dt in [0.1, 0.25, 0.5, 1.0, 2.0] {
+                        let a = f64::to_radians(turn_deg);
+                        let w = ratio * v;
+                        for toward in [0.0, 1.0, 2.5] {
+                            let wind = w * heading_vec(toward);
+                            let lp = HoldLoop::new(v, a * dt, wind, dt, true).unwrap();
+                            let margin = standoff_obstacles::safety_margin_m(v, a, dt)
+                                + standoff_obstacles::wind_margin_m(w, a);
+                            let need = (v + w) * dt + lp.diameter_m + GUARD_CLEARANCE_M;
+                            let start = 2.0 * margin + GUARD_CLEARANCE_M;
+                            assert!(
+                                need <= start,
+                                "V {v} turn {turn_deg} W/V {ratio} dt {dt}: {need} > {start}"
+                            );
+                            worst = worst.max(need / start);
+                        }
+                    }
+                }
+            }
+        }
+        assert!(worst > 0.5, "the bound is not vacuous: {worst}");
     }
 }
