@@ -1,5 +1,8 @@
 //! Fuzz target `scenario`: arbitrary bytes parsed and validated as a scenario; a valid one is
-//! run for at most `MAX_STEPS` steps and its outputs checked for NaN and infinity.
+//! run for at most `MAX_STEPS` steps and its outputs checked for NaN and infinity, and a UAV
+//! that flew into an obstacle without the `obstacle_unavoidable` flag is a finding (the
+//! no-fly-zone promise of docs/obstacles.md). The seed corpus (scenarios/*.toml) holds
+//! obstacle scenarios with and without wind.
 //!
 //! Run: `cargo +nightly fuzz run scenario` from the repository root (see docs/testing.md).
 #![no_main]
@@ -42,6 +45,17 @@ fuzz_target!(|data: &[u8]| {
     // serde_json cannot hold NaN or infinity: a summary that parses back holds none.
     if let Err(e) = serde_json::from_str::<serde_json::Value>(&json) {
         panic!("summary is not valid JSON ({e}):\n{json}");
+    }
+    // Entering a no-fly zone is only allowed with the flag that says it could not be helped.
+    for uav in &result.summary.uavs {
+        if let Some(c) = uav.metrics.min_obstacle_clearance_m {
+            assert!(
+                c >= 0.0 || uav.flags.contains(&standoff_sim::Flag::ObstacleUnavoidable),
+                "{} entered an obstacle by {} m without the obstacle_unavoidable flag",
+                uav.name,
+                -c
+            );
+        }
     }
     let csv = standoff_sim::trajectory_csv(&result);
     for field in csv.lines().skip(1).flat_map(|l| l.split(',')) {

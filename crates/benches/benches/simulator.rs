@@ -10,6 +10,10 @@
 //! - `tracking_fig14/particles_<n>`: [`standoff_sim::run`] of `scenarios/fig14-kouvola.toml`
 //!   (a road target on the Kouvola map tracked through the particle predictor, 300 steps,
 //!   a planning cycle every step, 50 candidates) with its 100 particles and with 10^4.
+//! - `obstacles_fig15a/<wind>`: [`standoff_sim::run`] of `scenarios/fig15a.toml` (three
+//!   no-fly circles, 300 steps, the exact planner every step and the obstacle guard every
+//!   sample) in calm air, where the guard never overrides, and in 3 m/s toward 90 deg, where
+//!   it does.
 
 // criterion_group!/criterion_main! generate undocumented items.
 #![allow(missing_docs)]
@@ -67,6 +71,24 @@ fn bench_simulator(c: &mut Criterion) {
         group.bench_function(format!("particles_{particles}"), |b| {
             b.iter(|| standoff_sim::run(black_box(&scenario)))
         });
+    }
+    group.finish();
+
+    let path = Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/fig15a.toml"
+    ));
+    let text = std::fs::read_to_string(path).expect("scenarios/fig15a.toml is readable");
+    let mut group = c.benchmark_group("obstacles_fig15a");
+    group.sample_size(20);
+    group.throughput(Throughput::Elements(300));
+    for (name, wind) in [
+        ("calm", ""),
+        ("wind3_toward90", "\n[wind]\nspeed_m_s = 3.0\ntoward_deg = 90.0\n"),
+    ] {
+        let scenario = standoff_sim::parse_scenario(&format!("{text}{wind}"), path)
+            .expect("the fig15a scenario is valid");
+        group.bench_function(name, |b| b.iter(|| standoff_sim::run(black_box(&scenario))));
     }
     group.finish();
 }

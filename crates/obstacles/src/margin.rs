@@ -39,9 +39,15 @@
 /// a circle (`pi / w` seconds) it comes at most `W pi / w` closer. Add
 /// [`wind_margin_m`] for that.
 ///
-/// Not covered (documented limits): a heading that must turn *across* the obstacle (towards
-/// the far-side tangent) near the inflated boundary, where the max-rate turn swings up to
-/// `2 r_d` towards the centre. This happens with an arbitrary initial heading close to an
+/// The margin keeps *planned* routes far enough from the obstacles; it is not what makes a
+/// simulated flight safe. `standoff-sim` flies every command past a guard that keeps a
+/// verified escape (a closed holding loop or a clear ray, flown ahead in the exact step
+/// model) and so keeps every flown segment out of the known obstacles for any law, planner
+/// and wind it can fly against, including the cases below (`docs/obstacles.md`).
+///
+/// Not covered by the margin alone (documented limits): a heading that must turn *across*
+/// the obstacle (towards the far-side tangent) near the inflated boundary, where the
+/// max-rate turn swings up to `2 r_d` towards the centre. This happens with an arbitrary initial heading close to an
 /// obstacle, an obstacle that becomes known when the UAV is already close, or a reversal of
 /// the chosen side (the exact planner's shortest path keeps its side unless the goal jumps;
 /// the paper planner's path can jump between routes). The closed-loop property tests (exact

@@ -12,7 +12,11 @@
 //!
 //! With obstacles, every planning cycle each UAV plans around the ones known by then and
 //! follows the plan instead of its law when the way to its goal, or the orbit just ahead,
-//! is blocked (the rules are in `docs/scenario-format.md`, section `[avoidance]`); the
+//! is blocked (the rules are in `docs/scenario-format.md`, section `[avoidance]`). Then,
+//! every sample, the obstacle guard keeps the command only if a verified escape from the
+//! known obstacles remains after its step, and flies its escape otherwise: every flown
+//! segment keeps 1 m from every known obstacle while it holds one (`docs/obstacles.md`);
+//! when it does not, the UAV gets [`Flag::ObstacleUnavoidable`] and a warning. The
 //! clearance of every flown segment enters `min_obstacle_clearance_m`.
 //!
 //! Without a predictor the reference is the true target (position and velocity). With
