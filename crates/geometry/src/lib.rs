@@ -3,7 +3,8 @@
 //! Everything is `f64` in SI units on [`glam::DVec2`]: metres, radians, east = +x, north = +y,
 //! angles counter-clockwise from east. Every function has a defined result for degenerate
 //! input (zero radius, coincident points, points on the circle, NaN): no panics, no NaN.
-//! Equation numbers refer to the T+LVFG paper (`shared/paper/t-plus-lvfg-guidance.txt`).
+//! Equation numbers refer to the T+LVFG paper ("Tracking with UAV using
+//! Tangent-plus-Lyapunov Vector Field Guidance"; `docs/equations.md` maps each to its code).
 //!
 //! # Catalogue
 //!

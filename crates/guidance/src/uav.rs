@@ -102,7 +102,7 @@ impl UavState {
     }
 
     /// Advances the state by one sample of length `dt_s` (the discrete form of eq. 2,
-    /// DESIGN.md's heading-then-move Euler step):
+    /// the simulator's heading-then-move Euler step):
     ///
     /// 1. the speed becomes `cmd.speed_m_s` clamped by [`UavLimits::clamp_speed`];
     /// 2. the heading turns toward `cmd.heading_rad` the shorter way by at most

@@ -2,7 +2,7 @@
 
 /// Safety margin (m) to add to every obstacle circle before planning, so that a UAV with
 /// speed `speed_m_s`, maximum turn rate `turn_rate_max_rad_s` and sample period `dt_s`,
-/// flying DESIGN.md's heading-then-move step along the plan, keeps its flown segments (not
+/// flying the simulator's heading-then-move step along the plan, keeps its flown segments (not
 /// only its samples) out of the real obstacle:
 ///
 /// `m = r_d + V dt`, with `r_d = V dt / (2 sin(w dt / 2))` (`w dt` capped at `pi`).

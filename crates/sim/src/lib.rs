@@ -12,7 +12,7 @@
 //! | --- | --- |
 //! | Read and validate a scenario file; every problem with key and line | [`load_scenario`], [`parse_scenario`], [`ScenarioError`], [`Problem`] |
 //! | The validated scenario | [`Scenario`], [`UavConfig`], [`TargetSpec`], [`SimSettings`], [`MetricsSettings`], [`PredictorSettings`], [`ParticleMotion`], [`ObstacleSettings`], [`LawKind`], [`Flag`] |
-//! | The time loop of DESIGN.md (sensor, predictor, planning, guidance, turn-limited step) | [`run`] |
+//! | The time loop (`docs/ARCHITECTURE.md`; sensor, predictor, planning, guidance, turn-limited step) | [`run`] |
 //! | Obstacle avoidance: when the UAV follows a planned path | [`run`] (module docs of the loop), `docs/scenario-format.md` |
 //! | The no-fly-zone guarantee: every flown segment keeps 1 m from every known obstacle while a verified escape exists, else [`Flag::ObstacleUnavoidable`] | [`run`], `docs/obstacles.md` |
 //! | Particle tracking: where the UAV steers with a predictor | [`run`] (module docs of the loop), `docs/scenario-format.md` |

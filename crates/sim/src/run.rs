@@ -1,4 +1,4 @@
-//! The fixed-increment time loop of DESIGN.md.
+//! The fixed-increment time loop (`docs/ARCHITECTURE.md`, "The time loop").
 //!
 //! At each sample `k = 0..=steps` (`t_k = k * dt_s`): the target's true state is read; for
 //! each UAV (independently) the sensor looks (target inside the field-of-view radius, then

@@ -22,7 +22,7 @@ pub struct UavSummary {
     pub metrics: Metrics,
 }
 
-/// What a run reports, in the field names of DESIGN.md's JSON contract.
+/// What a run reports, in the field names of the JSON summary contract (`docs/scenario-format.md`).
 ///
 /// JSON shape: `name`, `steps`, `duration_s`, `dt_s`, `seed`, `target_model`, `flags` (all
 /// UAVs' flags, sorted, no repeats), `warnings`, then `metrics` (only when the scenario has

@@ -7,7 +7,7 @@
 //! value and why) instead of panicking. Randomness comes only from the caller's
 //! [`rand_pcg::Pcg64`], so the same seed gives the same trajectory. Units are SI, east = x,
 //! north = y, headings counter-clockwise from east. Section numbers refer to the T+LVFG
-//! paper (`shared/paper/t-plus-lvfg-guidance.txt`).
+//! paper ("Tracking with UAV using Tangent-plus-Lyapunov Vector Field Guidance").
 //!
 //! # Catalogue
 //!

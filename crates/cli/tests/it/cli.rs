@@ -48,7 +48,7 @@ const CONTRACT_METRICS: [&str; 8] = [
     "distance_flown_m",
 ];
 
-/// Asserts the DESIGN.md JSON contract on a summary value.
+/// Asserts the JSON summary contract (`docs/scenario-format.md`) on a summary value.
 pub fn assert_contract(v: &Value) {
     assert!(v.is_object(), "summary is an object: {v}");
     assert!(v.get("name").and_then(Value::as_str).is_some(), "name: {v}");

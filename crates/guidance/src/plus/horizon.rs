@@ -1,7 +1,7 @@
 //! (P15) Receding-horizon turn-limited orbit: the headings and airspeeds of the next few
 //! samples that keep the *sampled* range nearest the standoff radius.
 //!
-//! The model is DESIGN.md's sampled step in the target frame with the drift held constant
+//! The model is the simulator's sampled step in the target frame with the drift held constant
 //! over the horizon (the target's predicted constant-velocity motion, P13):
 //! `theta_{j+1} = theta_j + u_j`, `p_{j+1} = p_j + dt (V_j e(theta_{j+1}) + d)` with
 //! `|u_j| <= w_lim(V_j) dt` and `V_j` in the airspeed band. [`refine`] minimises
@@ -63,7 +63,7 @@ pub struct Move {
     pub speed_m_s: f64,
 }
 
-/// The sampled UAV in the target frame, from the current sample on (eq. P1, DESIGN.md's
+/// The sampled UAV in the target frame, from the current sample on (eq. P1, the simulator's
 /// heading-then-move step).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HorizonModel {

@@ -1,4 +1,4 @@
-//! The sampled loop of DESIGN.md (guidance, turn-limited heading, straight move) for tests.
+//! The simulator's sampled loop (guidance, turn-limited heading, straight move) for tests.
 
 use glam::DVec2;
 use standoff_guidance::{GuidanceInput, GuidanceLaw, UavLimits, UavState};

@@ -1,4 +1,4 @@
-//! Closed loop: a turn-limited UAV flying DESIGN.md's heading-then-move step along a plan
+//! Closed loop: a turn-limited UAV flying the simulator's heading-then-move step along a plan
 //! recomputed every sample (`ObstacleField::plan`, steering by `Path::course` over one step),
 //! around obstacles inflated by `safety_margin_m`, never flies a segment into a real obstacle.
 //!
