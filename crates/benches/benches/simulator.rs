@@ -84,7 +84,10 @@ fn bench_simulator(c: &mut Criterion) {
     group.throughput(Throughput::Elements(300));
     for (name, wind) in [
         ("calm", ""),
-        ("wind3_toward90", "\n[wind]\nspeed_m_s = 3.0\ntoward_deg = 90.0\n"),
+        (
+            "wind3_toward90",
+            "\n[wind]\nspeed_m_s = 3.0\ntoward_deg = 90.0\n",
+        ),
     ] {
         let scenario = standoff_sim::parse_scenario(&format!("{text}{wind}"), path)
             .expect("the fig15a scenario is valid");

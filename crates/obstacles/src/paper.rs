@@ -289,10 +289,11 @@ impl Search<'_> {
                 }
                 continue;
             }
-            if let Some(dep) = ways.iter().flatten().find_map(|w| w.blocker) {
-                if !chain.contains(&dep) && chain.len() < self.cfg.max_dependent_chain {
-                    self.legs_to(i, dir, point, dep, chain, out);
-                }
+            if let Some(dep) = ways.iter().flatten().find_map(|w| w.blocker)
+                && !chain.contains(&dep)
+                && chain.len() < self.cfg.max_dependent_chain
+            {
+                self.legs_to(i, dir, point, dep, chain, out);
             }
         }
         chain.pop();

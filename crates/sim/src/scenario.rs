@@ -122,7 +122,7 @@ impl SimSettings {
     /// record_every_steps`) and the last sample `k = steps`.
     pub fn kept_samples(&self) -> u64 {
         let n = self.record_every_steps.max(1);
-        self.steps / n + 1 + u64::from(self.steps % n != 0)
+        self.steps / n + 1 + u64::from(!self.steps.is_multiple_of(n))
     }
 }
 

@@ -10,7 +10,7 @@ use serde_json::Value;
 
 use crate::cli::RunArgs;
 use crate::error::CliError;
-use crate::output::print_stdout;
+use crate::output::{eprint_line, print_stdout};
 use crate::plot::trajectory::render_svg;
 
 /// Runs the scenario. `--out` writes trajectory.csv, summary.json and trajectory.svg
@@ -24,6 +24,11 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let mut progress = RunProgress::new(scenario.sim().steps, std::io::stderr().is_terminal());
     let result = standoff_sim::run_with_progress(&scenario, &mut |k| progress.step(k));
     progress.finish();
+    // What the run found (validation's warnings were printed by `load`): on stderr in every
+    // mode, so `--json` and `--out` users see them too.
+    for w in result.summary.warnings.iter().skip(scenario.warnings.len()) {
+        eprint_line(&format!("warning: {w}"));
+    }
     let json = standoff_sim::summary_json(&result);
     if let Some(dir) = &args.out {
         let csv = standoff_sim::trajectory_csv(&result);
@@ -145,11 +150,6 @@ pub fn human_summary(summary: &Value) -> String {
             for (k, v) in m {
                 let _ = writeln!(s, "  {k:<28} {}", fmt_value(v));
             }
-        }
-    }
-    if let Some(Value::Array(items)) = summary.get("warnings") {
-        for item in items {
-            let _ = writeln!(s, "warning: {}", fmt_value(item));
         }
     }
     s

@@ -404,6 +404,52 @@ fn doubtful_input_warns_on_stderr_and_still_runs() {
     assert!(v.to_string().contains("wind_at_or_above_airspeed"), "{v}");
 }
 
+/// What the run finds (here: a no-fly zone appearing around the UAV) reaches stderr in every
+/// mode, not only in the human summary.
+#[test]
+fn run_warnings_reach_stderr_with_json_and_out_too() {
+    let dir = tempfile::tempdir().unwrap();
+    let zone = format!(
+        "{GOOD}\n[[obstacles]]\nshape = \"circle\"\ncenter_m = [110.0, 100.0]\nradius_m = 30.0\n\
+         appears_at_s = 1.0\n"
+    );
+    let path = write_scenario(dir.path(), "zone.toml", &zone);
+    let out_dir = dir.path().join("out");
+    for args in [
+        vec!["run", &path],
+        vec!["run", &path, "--json"],
+        vec!["run", &path, "--out", out_dir.to_str().unwrap()],
+    ] {
+        let out = standoff(&args);
+        assert_eq!(code(&out), Some(0), "{args:?}: {}", stderr(&out));
+        let err = stderr(&out);
+        assert!(
+            err.contains("warning: uav0: no verified escape from the no-fly zones from t = 1 s"),
+            "{args:?}: {err}"
+        );
+        assert_eq!(
+            err.matches("no verified escape").count(),
+            1,
+            "{args:?}: {err}"
+        );
+        if args.len() == 2 {
+            // The human summary shows the flag; the warning itself is on stderr only.
+            assert!(
+                stdout(&out).contains("obstacle_unavoidable"),
+                "{}",
+                stdout(&out)
+            );
+            assert!(
+                !stdout(&out).contains("no verified escape"),
+                "{}",
+                stdout(&out)
+            );
+        }
+    }
+    let summary = std::fs::read_to_string(out_dir.join("summary.json")).unwrap();
+    assert!(summary.contains("obstacle_unavoidable"), "{summary}");
+}
+
 #[test]
 fn figures_only_unknown_id_is_bad_input() {
     let out = standoff(&[

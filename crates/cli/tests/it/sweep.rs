@@ -83,7 +83,7 @@ fn sweep_writes_runs_and_stats_in_a_fixed_order_whatever_the_threads() {
     assert_eq!(lines.len(), 13);
     assert!(lines[0].starts_with(
         "run,point,uavs[0].law,wind.speed_m_s,seed,standoff_radius_below_turn_radius,\
-         wind_at_or_above_airspeed,orbit_infeasible,asb_m,"
+         wind_at_or_above_airspeed,orbit_infeasible,obstacle_unavoidable,asb_m,"
     ));
     assert!(lines[1].starts_with("0,0,lvfg,0.0,0,"), "{}", lines[1]);
     assert!(lines[12].starts_with("11,3,tlvfg,4.0,2,"), "{}", lines[12]);

@@ -225,8 +225,8 @@ impl Checker<'_> {
             Some(LawKind::TLvfgPlus) | None => (limits.speed_max_m_s, "the maximum airspeed", ""),
             Some(_) => (speed, "the airspeed", " (its law never changes speed)"),
         };
-        if let Some(w) = wind_speed_m_s {
-            if w >= top_speed {
+        if let Some(w) = wind_speed_m_s
+            && w >= top_speed {
                 self.warn(
                     &KeyPath::root().key("wind").key("speed_m_s"),
                     format!(
@@ -238,7 +238,6 @@ impl Checker<'_> {
                 );
                 flags.push(Flag::WindAtOrAboveAirspeed);
             }
-        }
         name_ok?;
         Some(UavConfig {
             name,
