@@ -140,10 +140,12 @@ impl Tvfg {
         tangent_len: f64,
     ) -> GuidanceCommand {
         let cmd = follow_course(u, input);
-        if self.aim == TangentAim::ChordMidpoint && cmd.feasible
-            && let Some(better) = self.chord_midpoint(input, input.rel_pos, tangent_len, u, cmd) {
-                return better;
-            }
+        if self.aim == TangentAim::ChordMidpoint
+            && cmd.feasible
+            && let Some(better) = self.chord_midpoint(input, input.rel_pos, tangent_len, u, cmd)
+        {
+            return better;
+        }
         cmd
     }
 

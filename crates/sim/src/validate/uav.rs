@@ -226,18 +226,19 @@ impl Checker<'_> {
             Some(_) => (speed, "the airspeed", " (its law never changes speed)"),
         };
         if let Some(w) = wind_speed_m_s
-            && w >= top_speed {
-                self.warn(
-                    &KeyPath::root().key("wind").key("speed_m_s"),
-                    format!(
-                        "{} m/s is at or above {what} {} m/s of {p}{why}: \
+            && w >= top_speed
+        {
+            self.warn(
+                &KeyPath::root().key("wind").key("speed_m_s"),
+                format!(
+                    "{} m/s is at or above {what} {} m/s of {p}{why}: \
                          it cannot hold its position against the wind",
-                        show(w),
-                        show(top_speed),
-                    ),
-                );
-                flags.push(Flag::WindAtOrAboveAirspeed);
-            }
+                    show(w),
+                    show(top_speed),
+                ),
+            );
+            flags.push(Flag::WindAtOrAboveAirspeed);
+        }
         name_ok?;
         Some(UavConfig {
             name,
