@@ -1,4 +1,4 @@
-//! The fixed-increment time loop of DESIGN.md.
+//! The fixed-increment time loop (`docs/ARCHITECTURE.md`, "The time loop").
 //!
 //! At each sample `k = 0..=steps` (`t_k = k * dt_s`): the target's true state is read; for
 //! each UAV (independently) the sensor looks (target inside the field-of-view radius, then
@@ -12,7 +12,11 @@
 //!
 //! With obstacles, every planning cycle each UAV plans around the ones known by then and
 //! follows the plan instead of its law when the way to its goal, or the orbit just ahead,
-//! is blocked (the rules are in `docs/scenario-format.md`, section `[avoidance]`); the
+//! is blocked (the rules are in `docs/scenario-format.md`, section `[avoidance]`). Then,
+//! every sample, the obstacle guard keeps the command only if a verified escape from the
+//! known obstacles remains after its step, and flies its escape otherwise: every flown
+//! segment keeps 1 m from every known obstacle while it holds one (`docs/obstacles.md`);
+//! when it does not, the UAV gets [`Flag::ObstacleUnavoidable`] and a warning. The
 //! clearance of every flown segment enters `min_obstacle_clearance_m`.
 //!
 //! Without a predictor the reference is the true target (position and velocity). With
@@ -36,6 +40,7 @@ use standoff_guidance::{
 
 use crate::RunResult;
 use crate::avoid::{Aim, Avoider};
+use crate::guard::{Guard, Unguarded};
 use crate::metrics::MetricsAcc;
 use crate::plot::{ObstacleOutline, PlotData, UavPath};
 use crate::scenario::{Flag, LawKind, Scenario, UavConfig};
@@ -67,6 +72,10 @@ struct UavRun<'a> {
     modes: standoff_guidance::plus::ModeTally,
     tracker: Option<Tracker>,
     avoider: Option<Avoider>,
+    /// With obstacles: the guard that keeps a verified escape (see [`crate::guard`]).
+    guard: Option<Guard>,
+    /// Smallest clearance of a flown segment (m) and the time its segment started.
+    worst_clearance: Option<(f64, f64)>,
 }
 
 /// Runs `scenario` to the end and returns its summary, trajectory and plot data.
@@ -132,8 +141,16 @@ pub fn run_with_progress(scenario: &Scenario, on_step: &mut dyn FnMut(u64)) -> R
             tracker,
             avoider: scenario.obstacles.as_ref().map(|o| {
                 let cycle_s = sim.planning_every_steps as f64 * dt_s;
-                Avoider::new(o.margin_for(cfg, dt_s), cfg.limits.speed_max_m_s * cycle_s)
+                Avoider::new(
+                    o.margin_for(cfg, dt_s, wind_vel.length()),
+                    cfg.limits.speed_max_m_s * cycle_s,
+                )
             }),
+            guard: scenario
+                .obstacles
+                .as_ref()
+                .map(|_| Guard::new(cfg.limits, wind_vel, dt_s)),
+            worst_clearance: None,
         });
     }
     let every = sim.record_every_steps.max(1);
@@ -193,6 +210,16 @@ pub fn run_with_progress(scenario: &Scenario, on_step: &mut dyn FnMut(u64)) -> R
                 }
                 _ => steered_command(u.law.as_ref(), steer, u.cfg, u.state, wind_vel, dt_s),
             };
+            // Last: the guard keeps a verified escape from the no-fly zones, whatever the
+            // command above.
+            let cmd = match (u.guard.as_mut(), scenario.obstacles.as_ref()) {
+                (Some(guard), Some(obstacles)) => {
+                    let (cmd, overridden) = guard.filter(&obstacles.field, t_s, u.state, cmd);
+                    avoiding |= overridden;
+                    cmd
+                }
+                _ => cmd,
+            };
             let in_fov = u.acc.sample(t_s, range_m, cmd.feasible);
             u.modes.record(cmd.mode);
             if record {
@@ -222,6 +249,9 @@ pub fn run_with_progress(scenario: &Scenario, on_step: &mut dyn FnMut(u64)) -> R
                         .field
                         .segment_clearance_m(before, u.state.pos, t_s);
                     u.acc.clearance(c);
+                    if c.is_finite() && u.worst_clearance.is_none_or(|(w, _)| c < w) {
+                        u.worst_clearance = Some((c, t_s));
+                    }
                 }
             }
         }
@@ -310,12 +340,48 @@ fn follow_ground(
     follow_course(dir, &input)
 }
 
+/// The warning for a UAV that had no verified escape from the no-fly zones at some sample,
+/// or that entered one (the guard makes the second imply the first).
+fn obstacle_warning(u: &UavRun<'_>) -> Option<String> {
+    let name = &u.cfg.name;
+    let entered = u
+        .worst_clearance
+        .filter(|&(c, _)| c < 0.0)
+        .map(|(c, t)| format!("; it entered an obstacle by {:.1} m at t = {t} s", -c));
+    let guard = u.guard.as_ref();
+    match (guard.and_then(|g| g.unguarded), entered) {
+        (None, None) => None,
+        (Some((t, why)), entered) => {
+            let why = match why {
+                Unguarded::Start => {
+                    "its start is too close to a no-fly zone for any escape".to_owned()
+                }
+                Unguarded::Appeared => format!(
+                    "a no-fly zone appeared too close for any escape; one appearing at least \
+                     {:.0} m away cannot do this",
+                    guard.map_or(0.0, Guard::reach_m)
+                ),
+                Unguarded::Later => "it lost every escape".to_owned(),
+            };
+            Some(format!(
+                "{name}: no verified escape from the no-fly zones from t = {t} s ({why}); \
+                 the flown path is not guaranteed to keep out of them{}",
+                entered.unwrap_or_default()
+            ))
+        }
+        (None, Some(entered)) => Some(format!("{name}: obstacle clearance not kept{entered}")),
+    }
+}
+
 /// A UAV's validation flags plus [`Flag::OrbitInfeasible`] when its law left the requested
 /// orbit (a tlvfg-plus fallback).
 fn uav_flags(u: &UavRun<'_>) -> Vec<Flag> {
     let mut flags = u.cfg.flags.clone();
     if u.modes.total() > u.modes.nominal {
         flags.push(Flag::OrbitInfeasible);
+    }
+    if obstacle_warning(u).is_some() {
+        flags.push(Flag::ObstacleUnavoidable);
     }
     flags.sort();
     flags
@@ -329,6 +395,7 @@ fn finish(scenario: &Scenario, uavs: &[UavRun<'_>], trajectory: Trajectory) -> R
         uavs.iter()
             .filter_map(|u| u.modes.sentence(&u.cfg.name, u.cfg.standoff_radius_m)),
     );
+    warnings.extend(uavs.iter().filter_map(obstacle_warning));
     let sim = &scenario.sim;
     let uav_summaries: Vec<UavSummary> = uavs
         .iter()

@@ -50,7 +50,7 @@ const CONTRACT_METRICS: [&str; 8] = [
     "distance_flown_m",
 ];
 
-/// Asserts the DESIGN.md JSON contract on a summary value.
+/// Asserts the JSON summary contract (`docs/scenario-format.md`) on a summary value.
 pub fn assert_contract(v: &Value) {
     assert!(v.is_object(), "summary is an object: {v}");
     assert!(v.get("name").and_then(Value::as_str).is_some(), "name: {v}");
@@ -402,6 +402,52 @@ fn doubtful_input_warns_on_stderr_and_still_runs() {
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_contract(&v);
     assert!(v.to_string().contains("wind_at_or_above_airspeed"), "{v}");
+}
+
+/// What the run finds (here: a no-fly zone appearing around the UAV) reaches stderr in every
+/// mode, not only in the human summary.
+#[test]
+fn run_warnings_reach_stderr_with_json_and_out_too() {
+    let dir = tempfile::tempdir().unwrap();
+    let zone = format!(
+        "{GOOD}\n[[obstacles]]\nshape = \"circle\"\ncenter_m = [110.0, 100.0]\nradius_m = 30.0\n\
+         appears_at_s = 1.0\n"
+    );
+    let path = write_scenario(dir.path(), "zone.toml", &zone);
+    let out_dir = dir.path().join("out");
+    for args in [
+        vec!["run", &path],
+        vec!["run", &path, "--json"],
+        vec!["run", &path, "--out", out_dir.to_str().unwrap()],
+    ] {
+        let out = standoff(&args);
+        assert_eq!(code(&out), Some(0), "{args:?}: {}", stderr(&out));
+        let err = stderr(&out);
+        assert!(
+            err.contains("warning: uav0: no verified escape from the no-fly zones from t = 1 s"),
+            "{args:?}: {err}"
+        );
+        assert_eq!(
+            err.matches("no verified escape").count(),
+            1,
+            "{args:?}: {err}"
+        );
+        if args.len() == 2 {
+            // The human summary shows the flag; the warning itself is on stderr only.
+            assert!(
+                stdout(&out).contains("obstacle_unavoidable"),
+                "{}",
+                stdout(&out)
+            );
+            assert!(
+                !stdout(&out).contains("no verified escape"),
+                "{}",
+                stdout(&out)
+            );
+        }
+    }
+    let summary = std::fs::read_to_string(out_dir.join("summary.json")).unwrap();
+    assert!(summary.contains("obstacle_unavoidable"), "{summary}");
 }
 
 #[test]

@@ -6,15 +6,19 @@ use crate::scenario::{Flag, Scenario};
 use crate::summary::Summary;
 
 /// Every flag, in their order (the order of the summary's sorted `flags`).
-const FLAGS: [Flag; 3] = [
+const FLAGS: [Flag; 4] = [
     Flag::StandoffRadiusBelowTurnRadius,
     Flag::WindAtOrAboveAirspeed,
     Flag::OrbitInfeasible,
+    Flag::ObstacleUnavoidable,
 ];
 
 /// Does not compile when a flag is added without adding it to [`FLAGS`].
 const _: fn(Flag) = |f| match f {
-    Flag::StandoffRadiusBelowTurnRadius | Flag::WindAtOrAboveAirspeed | Flag::OrbitInfeasible => {}
+    Flag::StandoffRadiusBelowTurnRadius
+    | Flag::WindAtOrAboveAirspeed
+    | Flag::OrbitInfeasible
+    | Flag::ObstacleUnavoidable => {}
 };
 
 /// The flag and metric column names of a scenario's runs.

@@ -78,7 +78,9 @@ fn grid_is_every_combination_in_key_order_times_seeds() {
     assert!(lines[0].starts_with(
         "run,point,uavs[0].speed_m_s,wind.speed_m_s,seed,\
          a.standoff_radius_below_turn_radius,a.wind_at_or_above_airspeed,a.orbit_infeasible,\
+         a.obstacle_unavoidable,\
          b.standoff_radius_below_turn_radius,b.wind_at_or_above_airspeed,b.orbit_infeasible,\
+         b.obstacle_unavoidable,\
          a.asb_m,"
     ));
     assert!(lines[0].contains(",b.standoff_rms_m"));
