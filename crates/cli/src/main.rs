@@ -11,7 +11,6 @@ mod error;
 mod figures;
 mod output;
 mod plot;
-mod simplot;
 
 use std::process::ExitCode;
 

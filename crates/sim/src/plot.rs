@@ -21,6 +21,27 @@ pub struct UavPath {
     pub estimate_points: Vec<DVec2>,
 }
 
+impl UavPath {
+    /// A path from its parts (what a run builds; for plots of paths from elsewhere).
+    pub fn new(
+        name: impl Into<String>,
+        law: impl Into<String>,
+        points: Vec<DVec2>,
+        standoff_circle: Circle,
+        fov_radius_m: f64,
+        estimate_points: Vec<DVec2>,
+    ) -> Self {
+        Self {
+            name: name.into(),
+            law: law.into(),
+            points,
+            standoff_circle,
+            fov_radius_m,
+            estimate_points,
+        }
+    }
+}
+
 /// One obstacle as drawn.
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
@@ -31,6 +52,17 @@ pub struct ObstacleOutline {
     pub bounding_circle: Circle,
     /// When the obstacle becomes known (s).
     pub appears_at_s: f64,
+}
+
+impl ObstacleOutline {
+    /// An obstacle from its parts.
+    pub fn new(outline: Vec<DVec2>, bounding_circle: Circle, appears_at_s: f64) -> Self {
+        Self {
+            outline,
+            bounding_circle,
+            appears_at_s,
+        }
+    }
 }
 
 /// Everything the trajectory plot shows, in world metres (east = x, north = y).

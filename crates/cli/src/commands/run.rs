@@ -11,7 +11,8 @@ use serde_json::Value;
 use crate::cli::RunArgs;
 use crate::error::CliError;
 use crate::output::{eprint_line, print_stdout};
-use crate::plot::trajectory::render_svg;
+use crate::plot::labels::panel_title;
+use crate::plot::trajectory::{Panel, render_svg};
 
 /// Runs the scenario. `--out` writes trajectory.csv, summary.json and trajectory.svg
 /// atomically (everything is rendered in memory first, so a failure leaves no file);
@@ -32,7 +33,11 @@ pub fn run(args: &RunArgs) -> Result<(), CliError> {
     let json = standoff_sim::summary_json(&result);
     if let Some(dir) = &args.out {
         let csv = standoff_sim::trajectory_csv(&result);
-        let svg = render_svg(&crate::simplot::trajectory_plot(&scenario, &result))?;
+        let title = format!("{}: UAV and target paths", panel_title(&scenario));
+        let svg = render_svg(&Panel {
+            title: &title,
+            data: &result.plot,
+        })?;
         let files: [(&str, &[u8]); 3] = [
             ("trajectory.csv", csv.as_bytes()),
             ("summary.json", json.as_bytes()),

@@ -4,14 +4,15 @@
 use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
+use standoff_sim::PlotData;
 
 use super::csv::{Cell, Csv};
 use super::sims::{metric, summary};
 use super::{Ctx, FigureOutput};
 use crate::commands::scenario_error;
 use crate::error::CliError;
-use crate::plot::trajectory::{TrajectoryPlot, render_panels_svg};
-use crate::simplot::{law_label, panel_title, trajectory_plot_titled};
+use crate::plot::labels::{law_label, panel_title};
+use crate::plot::trajectory::{Panel, render_panels_svg};
 
 /// The scenario files of figure `id` in `dir`: `<id>.toml` and `<id>*.toml`, sorted (empty
 /// when there are none).
@@ -40,8 +41,12 @@ fn mm(x: f64) -> f64 {
     if r == 0.0 { 0.0 } else { r }
 }
 
-/// One run: its plot panel, its CSV rows and a one-line metric note per UAV.
-fn run_file(path: &Path) -> Result<(TrajectoryPlot, Vec<String>, Vec<String>), CliError> {
+/// One run of a figure: its panel title and plot data, its CSV rows, a one-line metric note
+/// per UAV.
+type FileRun = (String, PlotData, Vec<String>, Vec<String>);
+
+/// One run: its panel, its CSV rows and a one-line metric note per UAV.
+fn run_file(path: &Path) -> Result<FileRun, CliError> {
     let scenario = standoff_sim::load_scenario(path).map_err(scenario_error)?;
     let result = standoff_sim::run(&scenario);
     let stem = path
@@ -49,7 +54,7 @@ fn run_file(path: &Path) -> Result<(TrajectoryPlot, Vec<String>, Vec<String>), C
         .and_then(|s| s.to_str())
         .unwrap_or("scenario")
         .to_owned();
-    let plot = trajectory_plot_titled(&result, &panel_title(&scenario));
+    let title = panel_title(&scenario);
     let mut rows = Vec::new();
     for (i, cfg) in scenario.uavs().iter().enumerate() {
         let mut csv = Csv::new(&[]);
@@ -88,7 +93,7 @@ fn run_file(path: &Path) -> Result<(TrajectoryPlot, Vec<String>, Vec<String>), C
             )
         })
         .collect();
-    Ok((plot, rows, notes))
+    Ok((title, result.plot, rows, notes))
 }
 
 /// A trajectory figure from the scenario files of `id`.
@@ -109,13 +114,15 @@ pub fn trajectory_figure(ctx: &Ctx, id: &str) -> Result<FigureOutput, CliError> 
         .collect::<Result<_, _>>()?;
     let mut csv =
         String::from("scenario,uav,law,t_s,uav_x_m,uav_y_m,target_x_m,target_y_m,range_m\n");
-    let mut panels = Vec::new();
     let mut notes = Vec::new();
-    for (plot, rows, n) in runs {
-        panels.push(plot);
+    for (_, _, rows, n) in &runs {
         rows.iter().for_each(|r| csv.push_str(r));
-        notes.extend(n);
+        notes.extend(n.iter().cloned());
     }
+    let panels: Vec<Panel<'_>> = runs
+        .iter()
+        .map(|(title, data, _, _)| Panel { title, data })
+        .collect();
     let cols = if panels.len() <= 1 { 1 } else { 2 };
     let svg = render_panels_svg(&panels, cols, 620)?;
     Ok(FigureOutput {

@@ -6,74 +6,53 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use standoff_sim::{PlotData, UavPath};
+
+use super::labels::law_key_label;
 use super::{Bounds, FONT, PlotError, circle_points, color, equal_aspect_ranges, plot_err};
 
-/// One UAV's flown path.
-#[derive(Debug, Clone, PartialEq)]
-pub struct UavTrack {
-    /// Legend label, e.g. `"uav0 (T+LVFG)"`.
-    pub label: String,
-    /// Positions (east, north) in metres, one per sample.
-    pub path_m: Vec<DVec2>,
-    /// Standoff radius in metres, drawn about the target's final position.
-    pub standoff_radius_m: f64,
-    /// This UAV's estimate of the target position (e.g. its particle mean), one per
-    /// sample; empty when it uses the true position.
-    pub estimate_m: Vec<DVec2>,
-}
-
-/// Everything one trajectory panel shows.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct TrajectoryPlot {
+/// One trajectory panel: a run's plot data (paths, circles, roads, obstacles, straight from
+/// [`standoff_sim::PlotData`]) under a title.
+#[derive(Debug, Clone, Copy)]
+pub struct Panel<'a> {
     /// Panel title.
-    pub title: String,
-    /// UAV paths, one colour each.
-    pub uavs: Vec<UavTrack>,
-    /// True target positions in metres, one per sample.
-    pub target_m: Vec<DVec2>,
-    /// Road segments for the background.
-    pub roads_m: Vec<(DVec2, DVec2)>,
-    /// Obstacles (no-fly zones).
-    pub obstacles_m: Vec<ObstacleShape>,
+    pub title: &'a str,
+    /// What the panel shows.
+    pub data: &'a PlotData,
 }
 
-/// One obstacle as drawn: its real outline filled, its bounding circle dashed.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ObstacleShape {
-    /// Boundary of the real shape (m), closed or not.
-    pub outline_m: Vec<DVec2>,
-    /// The bounding circle the planners avoid: centre and radius (m).
-    pub bounding_m: (DVec2, f64),
-    /// When the UAV learns of it (s); later than 0 is written next to it.
-    pub appears_at_s: f64,
-}
-
-impl TrajectoryPlot {
+impl Panel<'_> {
     /// Box holding everything drawn (roads only where they are near the flight, so a large
     /// map does not shrink the tracks to a dot).
     pub fn bounds(&self) -> Bounds {
+        let d = self.data;
         let mut b = Bounds::new();
-        for u in &self.uavs {
-            u.path_m.iter().for_each(|p| b.add(*p));
-            u.estimate_m.iter().for_each(|p| b.add(*p));
-            if let Some(end) = self.target_m.last() {
-                b.add_disc(*end, u.standoff_radius_m);
+        for u in &d.uav_paths {
+            u.points.iter().for_each(|p| b.add(*p));
+            u.estimate_points.iter().for_each(|p| b.add(*p));
+            if let Some(end) = d.target_path.last() {
+                b.add_disc(*end, u.standoff_circle.radius);
             }
         }
-        self.target_m.iter().for_each(|p| b.add(*p));
-        for o in &self.obstacles_m {
-            o.outline_m.iter().for_each(|p| b.add(*p));
-            b.add_disc(o.bounding_m.0, o.bounding_m.1);
+        d.target_path.iter().for_each(|p| b.add(*p));
+        for o in &d.obstacles {
+            o.outline.iter().for_each(|p| b.add(*p));
+            b.add_disc(o.bounding_circle.center, o.bounding_circle.radius);
         }
         if b.is_empty() {
-            for (a, c) in &self.roads_m {
+            for (a, c) in &d.roads {
                 b.add(*a);
                 b.add(*c);
             }
         }
-        super::legend_headroom(&mut b, 2 + self.uavs.len());
+        super::legend_headroom(&mut b, 2 + d.uav_paths.len());
         b
     }
+}
+
+/// A UAV's legend label: its name and the paper's name of its law, e.g. `uav0 (T+LVFG)`.
+fn uav_label(u: &UavPath) -> String {
+    format!("{} ({})", u.name, law_key_label(&u.law))
 }
 
 /// The finite points of `path` as plotters coordinates (non-finite samples are skipped).
@@ -93,13 +72,14 @@ const Y_LABEL_PX: u32 = 58;
 /// paths, start markers, final standoff circles, legend). Empty paths draw an empty frame.
 pub fn draw_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    plot: &TrajectoryPlot,
+    panel: &Panel<'_>,
 ) -> Result<(), PlotError> {
-    let area = area.titled(&plot.title, (FONT, 18)).map_err(plot_err)?;
+    let area = area.titled(panel.title, (FONT, 18)).map_err(plot_err)?;
     let (w, h) = area.dim_in_pixel();
     let px_w = w.saturating_sub(2 * MARGIN_PX + Y_LABEL_PX);
     let px_h = h.saturating_sub(2 * MARGIN_PX + X_LABEL_PX);
-    let (xr, yr) = equal_aspect_ranges(&plot.bounds(), px_w, px_h);
+    let (xr, yr) = equal_aspect_ranges(&panel.bounds(), px_w, px_h);
+    let plot = panel.data;
     let (x_lo, x_hi) = (xr.start, xr.end);
     let (y_lo, y_hi) = (yr.start, yr.end);
     let mut chart = ChartBuilder::on(&area)
@@ -123,7 +103,7 @@ pub fn draw_panel<DB: DrawingBackend>(
     let inside = |p: &DVec2| p.x >= x_lo && p.x <= x_hi && p.y >= y_lo && p.y <= y_hi;
     let grey = RGBColor(190, 190, 190);
     let roads: Vec<_> = plot
-        .roads_m
+        .roads
         .iter()
         .filter(|(a, b)| inside(a) || inside(b))
         .map(|(a, b)| PathElement::new(vec![(a.x, a.y), (b.x, b.y)], grey.stroke_width(2)))
@@ -137,20 +117,20 @@ pub fn draw_panel<DB: DrawingBackend>(
                 PathElement::new(vec![(x, y), (x + 18, y)], grey.stroke_width(2))
             });
     }
-    if !plot.obstacles_m.is_empty() {
+    if !plot.obstacles.is_empty() {
         let fill = RGBColor(120, 120, 120).mix(0.35);
         let edge = RGBColor(90, 90, 90);
         chart
             .draw_series(
-                plot.obstacles_m
+                plot.obstacles
                     .iter()
-                    .map(|o| Polygon::new(finite_xy(&o.outline_m), fill.filled())),
+                    .map(|o| Polygon::new(finite_xy(&o.outline), fill.filled())),
             )
             .map_err(plot_err)?
             .label("obstacle")
             .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], fill.filled()));
-        for (k, o) in plot.obstacles_m.iter().enumerate() {
-            let (c, r) = o.bounding_m;
+        for (k, o) in plot.obstacles.iter().enumerate() {
+            let (c, r) = (o.bounding_circle.center, o.bounding_circle.radius);
             if !(c.is_finite() && r.is_finite() && r > 0.0) {
                 continue;
             }
@@ -185,16 +165,16 @@ pub fn draw_panel<DB: DrawingBackend>(
             }
         }
     }
-    if !plot.target_m.is_empty() {
+    if !plot.target_path.is_empty() {
         chart
             .draw_series(LineSeries::new(
-                finite_xy(&plot.target_m),
+                finite_xy(&plot.target_path),
                 BLACK.stroke_width(2),
             ))
             .map_err(plot_err)?
             .label("target")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK.stroke_width(2)));
-        if let Some(s) = plot.target_m.first().filter(|p| p.is_finite()) {
+        if let Some(s) = plot.target_path.first().filter(|p| p.is_finite()) {
             chart
                 .draw_series(std::iter::once(Cross::new(
                     (s.x, s.y),
@@ -204,29 +184,30 @@ pub fn draw_panel<DB: DrawingBackend>(
                 .map_err(plot_err)?;
         }
     }
-    for (i, u) in plot.uavs.iter().enumerate() {
+    for (i, u) in plot.uav_paths.iter().enumerate() {
         let c = color(i);
+        let label = uav_label(u);
         chart
-            .draw_series(LineSeries::new(finite_xy(&u.path_m), c.stroke_width(2)))
+            .draw_series(LineSeries::new(finite_xy(&u.points), c.stroke_width(2)))
             .map_err(plot_err)?
-            .label(u.label.clone())
+            .label(label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
-        if let Some(s) = u.path_m.first().filter(|p| p.is_finite()) {
+        if let Some(s) = u.points.first().filter(|p| p.is_finite()) {
             chart
                 .draw_series(std::iter::once(Circle::new((s.x, s.y), 5, c.filled())))
                 .map_err(plot_err)?;
         }
-        if !u.estimate_m.is_empty() {
+        if !u.estimate_points.is_empty() {
             let est = c.mix(0.8);
             chart
                 .draw_series(DashedLineSeries::new(
-                    finite_xy(&u.estimate_m),
+                    finite_xy(&u.estimate_points),
                     4,
                     3,
                     est.stroke_width(1),
                 ))
                 .map_err(plot_err)?
-                .label(format!("target estimate of {}", u.label))
+                .label(format!("target estimate of {label}"))
                 .legend(move |(x, y)| {
                     EmptyElement::at((x, y))
                         + PathElement::new(vec![(0, 0), (5, 0)], est.stroke_width(1))
@@ -235,11 +216,11 @@ pub fn draw_panel<DB: DrawingBackend>(
         }
     }
     // Standoff circles about the target's final position, one per distinct radius.
-    if let Some(end) = plot.target_m.last().filter(|p| p.is_finite()) {
+    if let Some(end) = plot.target_path.last().filter(|p| p.is_finite()) {
         let mut radii: Vec<f64> = plot
-            .uavs
+            .uav_paths
             .iter()
-            .map(|u| u.standoff_radius_m)
+            .map(|u| u.standoff_circle.radius)
             .filter(|r| r.is_finite() && *r > 0.0)
             .collect();
         radii.sort_by(f64::total_cmp);
@@ -276,7 +257,7 @@ pub fn draw_panel<DB: DrawingBackend>(
 /// Height (px) of panels `panel_px` wide: square for square-ish data, lower for wide data
 /// (the median width/height ratio of the panels' boxes, clamped to [1, 2.5], plus room for
 /// the title and the x axis), so long tracks are not drawn as a thin line in a square.
-pub fn panel_height_px(panels: &[TrajectoryPlot], panel_px: u32) -> u32 {
+pub fn panel_height_px(panels: &[Panel<'_>], panel_px: u32) -> u32 {
     let mut ratios: Vec<f64> = panels
         .iter()
         .map(|p| p.bounds())
@@ -300,7 +281,7 @@ pub fn panel_height_px(panels: &[TrajectoryPlot], panel_px: u32) -> u32 {
 /// Renders panels into one SVG string laid out on a grid of `cols` columns, each panel
 /// `panel_px` pixels wide and [`panel_height_px`] high. An empty panel list gives a blank SVG of one panel.
 pub fn render_panels_svg(
-    panels: &[TrajectoryPlot],
+    panels: &[Panel<'_>],
     cols: usize,
     panel_px: u32,
 ) -> Result<String, PlotError> {
@@ -313,8 +294,8 @@ pub fn render_panels_svg(
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
         let areas = root.split_evenly((rows, cols));
-        for (area, plot) in areas.iter().zip(panels) {
-            draw_panel(area, plot)?;
+        for (area, panel) in areas.iter().zip(panels) {
+            draw_panel(area, panel)?;
         }
         root.present().map_err(plot_err)?;
     }
@@ -322,40 +303,50 @@ pub fn render_panels_svg(
 }
 
 /// Renders one trajectory panel as a 900 x 900 px SVG string (what `run --out` writes).
-pub fn render_svg(plot: &TrajectoryPlot) -> Result<String, PlotError> {
-    render_panels_svg(std::slice::from_ref(plot), 1, 900)
+pub fn render_svg(panel: &Panel<'_>) -> Result<String, PlotError> {
+    render_panels_svg(std::slice::from_ref(panel), 1, 900)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use standoff_geometry::Circle;
+    use standoff_sim::ObstacleOutline;
 
-    fn sample() -> TrajectoryPlot {
-        TrajectoryPlot {
-            title: "test".into(),
-            uavs: vec![UavTrack {
-                label: "UAV 1 (LVFG)".into(),
-                path_m: vec![DVec2::new(100.0, 100.0), DVec2::new(50.0, 60.0)],
-                standoff_radius_m: 30.0,
-                estimate_m: vec![DVec2::new(1.0, 1.0), DVec2::new(2.0, 0.0)],
-            }],
-            target_m: vec![DVec2::ZERO, DVec2::new(1.0, 0.0)],
-            ..Default::default()
-        }
+    fn sample() -> PlotData {
+        let mut d = PlotData::default();
+        d.uav_paths = vec![UavPath::new(
+            "uav0",
+            "lvfg",
+            vec![DVec2::new(100.0, 100.0), DVec2::new(50.0, 60.0)],
+            Circle::new(DVec2::new(1.0, 0.0), 30.0),
+            60.0,
+            vec![DVec2::new(1.0, 1.0), DVec2::new(2.0, 0.0)],
+        )];
+        d.target_path = vec![DVec2::ZERO, DVec2::new(1.0, 0.0)];
+        d
+    }
+
+    fn svg(data: &PlotData) -> String {
+        render_svg(&Panel {
+            title: "test",
+            data,
+        })
+        .unwrap()
     }
 
     #[test]
     fn svg_has_title_axes_legend_and_circle() {
-        let svg = render_svg(&sample()).unwrap();
+        let svg = svg(&sample());
         assert!(svg.starts_with("<svg"));
         for text in [
             "test",
             "east x (m)",
             "north y (m)",
-            "UAV 1 (LVFG)",
+            "uav0 (LVFG)",
             "target",
             "standoff circle",
-            "target estimate of UAV 1 (LVFG)",
+            "target estimate of uav0 (LVFG)",
         ] {
             assert!(svg.contains(text), "missing {text}");
         }
@@ -386,51 +377,46 @@ mod tests {
     #[test]
     fn obstacles_draw_outline_circle_and_appearance_time() {
         let mut p = sample();
-        p.obstacles_m = vec![
-            ObstacleShape {
-                outline_m: vec![
+        p.obstacles = vec![
+            ObstacleOutline::new(
+                vec![
                     DVec2::new(40.0, 40.0),
                     DVec2::new(60.0, 40.0),
                     DVec2::new(50.0, 60.0),
                 ],
-                bounding_m: (DVec2::new(50.0, 46.0), 14.0),
-                appears_at_s: 60.0,
-            },
-            ObstacleShape {
-                outline_m: vec![],
-                bounding_m: (DVec2::ZERO, f64::NAN),
-                appears_at_s: 0.0,
-            },
+                Circle::new(DVec2::new(50.0, 46.0), 14.0),
+                60.0,
+            ),
+            ObstacleOutline::new(vec![], Circle::new(DVec2::ZERO, f64::NAN), 0.0),
         ];
-        let svg = render_svg(&p).unwrap();
+        let svg = svg(&p);
         assert!(svg.contains("obstacle bounding circle") && svg.contains("appears at 60 s"));
     }
 
     #[test]
     fn empty_and_nan_input_still_renders() {
         let mut p = sample();
-        p.uavs[0].path_m.push(DVec2::new(f64::NAN, 1.0));
-        p.uavs[0].standoff_radius_m = f64::NAN;
-        assert!(render_svg(&p).is_ok());
-        assert!(render_svg(&TrajectoryPlot::default()).is_ok());
+        p.uav_paths[0].points.push(DVec2::new(f64::NAN, 1.0));
+        p.uav_paths[0].standoff_circle.radius = f64::NAN;
+        let _ = svg(&p);
+        let _ = svg(&PlotData::default());
         assert!(render_panels_svg(&[], 2, 300).is_ok());
     }
 
     #[test]
     fn wide_data_gets_lower_panels() {
         let mut wide = sample();
-        wide.uavs[0].path_m = vec![DVec2::ZERO, DVec2::new(3000.0, 10.0)];
-        assert_eq!(panel_height_px(&[sample()], 600), 600);
-        let h = panel_height_px(&[wide], 600);
+        wide.uav_paths[0].points = vec![DVec2::ZERO, DVec2::new(3000.0, 10.0)];
+        let plain = sample();
+        let panel = |data| Panel { title: "t", data };
+        assert_eq!(panel_height_px(&[panel(&plain)], 600), 600);
+        let h = panel_height_px(&[panel(&wide)], 600);
         assert!(h < 400 && h > 200, "{h}");
         assert_eq!(panel_height_px(&[], 600), 600);
     }
 
     #[test]
     fn rendering_is_deterministic() {
-        assert_eq!(
-            render_svg(&sample()).unwrap(),
-            render_svg(&sample()).unwrap()
-        );
+        assert_eq!(svg(&sample()), svg(&sample()));
     }
 }
