@@ -26,7 +26,8 @@
 //! - `runs.csv`: `run,point,<swept keys...>,seed,<flags...>,<metrics...>`, one row per run
 //!   in run order. Flag columns are the names of every [`crate::Flag`]
 //!   (`standoff_radius_below_turn_radius`, `wind_at_or_above_airspeed`,
-//!   `orbit_infeasible`), `1` when the run's summary lists the flag for that UAV, else `0`.
+//!   `orbit_infeasible`, `obstacle_unavoidable`), `1` when the run's summary lists the flag
+//!   for that UAV, else `0`.
 //!   Metric columns are the [`crate::Metrics`] field names (alphabetical). Both are prefixed
 //!   `<uav name>.` when the scenario has several UAVs; a null metric is an empty cell;
 //!   numbers use Rust's shortest round-trip format.
