@@ -2,8 +2,9 @@
 //!
 //! Angles are in radians, counter-clockwise from east (+x), as everywhere in `standoff`.
 
+use crate::math::{atan2, rem_euclid, sin_cos};
+use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 use glam::DVec2;
-use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
 /// Wraps an angle in radians to the half-open interval (-pi, pi].
 ///
@@ -29,7 +30,7 @@ pub fn wrap_angle(a: f64) -> f64 {
         return a;
     }
     // rem_euclid lies in [0, 2 pi]; it can round up to exactly 2 pi for tiny negative input.
-    let r = a.rem_euclid(TAU);
+    let r = rem_euclid(a, TAU);
     // For r in (pi, 2 pi] the subtraction is exact (Sterbenz), so the result is > -pi.
     if r > PI { r - TAU } else { r }
 }
@@ -48,7 +49,7 @@ pub fn wrap_angle_positive(a: f64) -> f64 {
     if !a.is_finite() {
         return 0.0;
     }
-    let r = a.rem_euclid(TAU);
+    let r = rem_euclid(a, TAU);
     // rem_euclid can round up to exactly 2 pi for tiny negative input.
     if r >= TAU { 0.0 } else { r }
 }
@@ -83,7 +84,7 @@ pub fn heading_vec(theta: f64) -> DVec2 {
     if !theta.is_finite() {
         return DVec2::X;
     }
-    let (s, c) = theta.sin_cos();
+    let (s, c) = sin_cos(theta);
     DVec2::new(c, s)
 }
 
@@ -114,7 +115,7 @@ pub fn angle_of(v: DVec2) -> f64 {
     let a = if v.is_finite() {
         atan2_cephes(v.y, v.x)
     } else {
-        v.y.atan2(v.x)
+        atan2(v.y, v.x)
     };
     if a.is_nan() {
         0.0

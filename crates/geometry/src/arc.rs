@@ -1,5 +1,6 @@
 //! Turning direction and arcs along a circle: swept angle and arc length between two points.
 
+use crate::math::hypot;
 use crate::{Circle, angle_of, wrap_angle_positive};
 use glam::DVec2;
 
@@ -81,7 +82,7 @@ pub fn sweep_angle(center: DVec2, from: DVec2, to: DVec2, turn: TurnDirection) -
 
 /// `v / |v|` (computed with `hypot`, so no overflow), or zero for a zero or overflowing `v`.
 fn unit_or_zero(v: DVec2) -> DVec2 {
-    let n = v.x.hypot(v.y);
+    let n = hypot(v.x, v.y);
     if n > 0.0 && n.is_finite() {
         v / n
     } else {

@@ -4,6 +4,7 @@
 //! around circle `a`, leaves it along a tangent and joins circle `b`. A zero-radius circle is a
 //! point, so the same functions give point-to-circle, circle-to-point and point-to-point legs.
 
+use crate::math::{hypot, sqrt};
 use crate::{Circle, TurnDirection};
 use glam::DVec2;
 
@@ -58,7 +59,7 @@ pub fn bitangent(
     let rho_a = a.effective_radius() * turn_a.sign();
     let rho_b = b.effective_radius() * turn_b.sign();
     let delta = b.center - a.center;
-    let d = delta.x.hypot(delta.y);
+    let d = hypot(delta.x, delta.y);
     if !(d.is_finite() && d > 0.0) {
         return None;
     }
@@ -68,7 +69,7 @@ pub fn bitangent(
     if k.abs() <= 1.0 + TOUCH_TOL {
         // Within rounding of contact: clamp to exact contact (zero-length segment).
         k = k.clamp(-1.0, 1.0);
-        let h = ((1.0 - k) * (1.0 + k)).sqrt();
+        let h = sqrt((1.0 - k) * (1.0 + k));
         let n = e * k + e.perp() * h;
         let on_a = a.center - n * rho_a;
         let on_b = b.center - n * rho_b;

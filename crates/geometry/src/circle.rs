@@ -1,7 +1,8 @@
 //! The [`Circle`] type: a centre and a radius, with containment and signed distance.
 
+use crate::math::hypot;
+use core::f64::consts::PI;
 use glam::DVec2;
-use std::f64::consts::PI;
 
 /// A circle (or the closed disc it bounds) in the plane: `center` in metres, `radius` in metres.
 ///
@@ -121,7 +122,7 @@ impl Circle {
             return f64::INFINITY;
         }
         let d = p - self.center;
-        let s = d.x.hypot(d.y) - self.effective_radius();
+        let s = hypot(d.x, d.y) - self.effective_radius();
         // The only NaN is inf - inf (overflowed difference, infinite radius): call it outside.
         if s.is_nan() { f64::INFINITY } else { s }
     }

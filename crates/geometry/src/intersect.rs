@@ -2,7 +2,115 @@
 //! points (eq. 13).
 
 use crate::Circle;
+use crate::math::{hypot, sqrt};
 use glam::DVec2;
+
+/// Up to two sorted hit parameters: what [`line_circle_intersections`] and
+/// [`segment_circle_intersections`] return, without allocating.
+///
+/// Dereferences to the slice of its hits (`len()`, `is_empty()`, `first()`, indexing,
+/// `iter()`); compares equal to a slice or array with the same values.
+///
+/// ```
+/// use standoff_geometry::{line_circle_intersections, Circle};
+/// use glam::DVec2;
+/// let hits = line_circle_intersections(DVec2::ZERO, DVec2::X, &Circle::new(DVec2::new(5.0, 0.0), 1.0));
+/// assert_eq!(hits, [4.0, 6.0]);
+/// assert_eq!(hits.first(), Some(&4.0));
+/// ```
+#[derive(Clone, Copy)]
+pub struct Hits {
+    t: [f64; 2],
+    len: u8,
+}
+
+impl Hits {
+    /// No hit.
+    pub const NONE: Self = Self {
+        t: [0.0; 2],
+        len: 0,
+    };
+
+    /// One hit at `t`.
+    fn one(t: f64) -> Self {
+        Self {
+            t: [t, 0.0],
+            len: 1,
+        }
+    }
+
+    /// Two hits, `t0 <= t1`.
+    fn two(t0: f64, t1: f64) -> Self {
+        Self {
+            t: [t0, t1],
+            len: 2,
+        }
+    }
+
+    /// The hits, sorted ascending.
+    pub fn as_slice(&self) -> &[f64] {
+        &self.t[..usize::from(self.len)]
+    }
+
+    /// Keeps the hits for which `keep` is true, in order.
+    fn retain(&mut self, keep: impl Fn(f64) -> bool) {
+        let mut out = Self::NONE;
+        for &t in self.as_slice() {
+            if keep(t) {
+                out.t[usize::from(out.len)] = t;
+                out.len += 1;
+            }
+        }
+        *self = out;
+    }
+}
+
+impl core::ops::Deref for Hits {
+    type Target = [f64];
+    fn deref(&self) -> &[f64] {
+        self.as_slice()
+    }
+}
+
+impl core::fmt::Debug for Hits {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        self.as_slice().fmt(f)
+    }
+}
+
+impl PartialEq for Hits {
+    fn eq(&self, other: &Self) -> bool {
+        self.as_slice() == other.as_slice()
+    }
+}
+
+impl PartialEq<[f64]> for Hits {
+    fn eq(&self, other: &[f64]) -> bool {
+        self.as_slice() == other
+    }
+}
+
+impl<const N: usize> PartialEq<[f64; N]> for Hits {
+    fn eq(&self, other: &[f64; N]) -> bool {
+        self.as_slice() == other.as_slice()
+    }
+}
+
+impl<'a> IntoIterator for &'a Hits {
+    type Item = &'a f64;
+    type IntoIter = core::slice::Iter<'a, f64>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.as_slice().iter()
+    }
+}
+
+impl IntoIterator for Hits {
+    type Item = f64;
+    type IntoIter = core::iter::Take<core::array::IntoIter<f64, 2>>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.t.into_iter().take(usize::from(self.len))
+    }
+}
 
 /// Parameters `t` (sorted ascending) at which the line `a + t (b - a)`, `t` real, meets the
 /// circle: the real solutions of the paper's second eq. 20 (section 4, the UAV-target
@@ -22,50 +130,50 @@ use glam::DVec2;
 ///   else empty.
 /// - A zero-radius circle: `[t]` if the point lies exactly on the line, else empty.
 /// - Only finite parameters are returned: non-finite input, an overflowing `b - a` or
-///   `center - a`, or an infinite radius (boundary at infinity) give an empty vector.
+///   `center - a`, or an infinite radius (boundary at infinity) give no hit.
 ///
 /// ```
 /// use standoff_geometry::{line_circle_intersections, Circle};
 /// use glam::DVec2;
 /// let c = Circle::new(DVec2::new(5.0, 0.0), 1.0);
 /// let t = line_circle_intersections(DVec2::ZERO, DVec2::new(1.0, 0.0), &c);
-/// assert_eq!(t, vec![4.0, 6.0]);
+/// assert_eq!(t, [4.0, 6.0]);
 /// ```
-pub fn line_circle_intersections(a: DVec2, b: DVec2, circle: &Circle) -> Vec<f64> {
+pub fn line_circle_intersections(a: DVec2, b: DVec2, circle: &Circle) -> Hits {
     let r = circle.effective_radius();
     if !(a.is_finite() && b.is_finite() && circle.center.is_finite() && r.is_finite()) {
-        return Vec::new();
+        return Hits::NONE;
     }
     let dir = b - a;
-    let len = dir.x.hypot(dir.y);
+    let len = hypot(dir.x, dir.y);
     let ac = circle.center - a;
     if len == 0.0 {
         return if circle.signed_distance(a) == 0.0 {
-            vec![0.0]
+            Hits::one(0.0)
         } else {
-            Vec::new()
+            Hits::NONE
         };
     }
     if !(len.is_finite() && ac.is_finite()) {
-        return Vec::new();
+        return Hits::NONE;
     }
     let u = dir / len;
     let s0 = ac.dot(u); // distance along the line from a to the foot of the perpendicular
     let m = u.perp_dot(ac).abs(); // distance of the centre from the line
     let hits = if m > r {
-        Vec::new()
+        Hits::NONE
     } else {
-        let half = (r - m).sqrt() * (r + m).sqrt();
+        let half = sqrt(r - m) * sqrt(r + m);
         if half == 0.0 {
-            vec![s0 / len]
+            Hits::one(s0 / len)
         } else {
-            vec![(s0 - half) / len, (s0 + half) / len]
+            Hits::two((s0 - half) / len, (s0 + half) / len)
         }
     };
     if hits.iter().all(|t| t.is_finite()) {
         hits
     } else {
-        Vec::new()
+        Hits::NONE
     }
 }
 
@@ -84,11 +192,11 @@ pub fn line_circle_intersections(a: DVec2, b: DVec2, circle: &Circle) -> Vec<f64
 /// use glam::DVec2;
 /// let c = Circle::new(DVec2::new(5.0, 0.0), 1.0);
 /// let t = segment_circle_intersections(DVec2::ZERO, DVec2::new(5.0, 0.0), &c);
-/// assert_eq!(t, vec![0.8]);
+/// assert_eq!(t, [0.8]);
 /// ```
-pub fn segment_circle_intersections(a: DVec2, b: DVec2, circle: &Circle) -> Vec<f64> {
+pub fn segment_circle_intersections(a: DVec2, b: DVec2, circle: &Circle) -> Hits {
     let mut hits = line_circle_intersections(a, b, circle);
-    hits.retain(|t| (0.0..=1.0).contains(t));
+    hits.retain(|t| (0.0..=1.0).contains(&t));
     hits
 }
 
@@ -136,8 +244,8 @@ pub(crate) fn chord(ra: f64, rb: f64, d: f64) -> Chord {
     let x_a = 0.5 * (d + q * sum);
     let x_b = 0.5 * (d - q * sum);
     // Heron-type product, each factor >= 0; square roots first so nothing underflows.
-    let f_outer = (sum - d).max(0.0).sqrt() * (sum + d).sqrt();
-    let f_inner = (d + diff).max(0.0).sqrt() * (d - diff).max(0.0).sqrt();
+    let f_outer = sqrt((sum - d).max(0.0)) * sqrt(sum + d);
+    let f_inner = sqrt((d + diff).max(0.0)) * sqrt((d - diff).max(0.0));
     let h = f_outer * f_inner / (2.0 * d);
     Chord { x_a, x_b, h, scale }
 }
@@ -176,7 +284,7 @@ pub fn circle_circle_intersections(a: &Circle, b: &Circle) -> Option<(DVec2, DVe
         return None;
     }
     let delta = b.center - a.center;
-    let d = delta.x.hypot(delta.y);
+    let d = hypot(delta.x, delta.y);
     if !d.is_finite() {
         return None;
     }
@@ -209,7 +317,7 @@ mod tests {
         assert_abs_diff_eq!(t[1], 0.75, epsilon = 1e-15);
         // Tangent line y = 0 touches at the origin, t = 0.5.
         let t = line_circle_intersections(DVec2::new(-4.0, 0.0), DVec2::new(4.0, 0.0), &c);
-        assert_eq!(t, vec![0.5]);
+        assert_eq!(t, [0.5]);
         // Miss.
         let t = line_circle_intersections(DVec2::new(-4.0, -0.1), DVec2::new(4.0, -0.1), &c);
         assert!(t.is_empty());
@@ -234,7 +342,7 @@ mod tests {
         // The paper's two-point form divides by zero here.
         let c = Circle::new(DVec2::ZERO, 1.0);
         let t = line_circle_intersections(DVec2::new(0.0, -2.0), DVec2::new(0.0, 2.0), &c);
-        assert_eq!(t, vec![0.25, 0.75]);
+        assert_eq!(t, [0.25, 0.75]);
     }
 
     #[test]
@@ -248,7 +356,7 @@ mod tests {
             &c
         ));
         let out = segment_circle_intersections(DVec2::new(0.0, 0.0), DVec2::new(2.0, 0.0), &c);
-        assert_eq!(out, vec![0.5]);
+        assert_eq!(out, [0.5]);
         let before = segment_circle_intersections(DVec2::new(2.0, 0.0), DVec2::new(3.0, 0.0), &c);
         assert!(before.is_empty());
     }
@@ -257,13 +365,13 @@ mod tests {
     fn degenerate_lines() {
         let c = Circle::new(DVec2::ZERO, 5.0);
         let p = DVec2::new(3.0, 4.0);
-        assert_eq!(line_circle_intersections(p, p, &c), vec![0.0]);
+        assert_eq!(line_circle_intersections(p, p, &c), [0.0]);
         assert!(line_circle_intersections(DVec2::ONE, DVec2::ONE, &c).is_empty());
         // Zero-radius circle on the line.
         let pc = Circle::point(DVec2::new(2.0, 0.0));
         assert_eq!(
             line_circle_intersections(DVec2::ZERO, DVec2::new(4.0, 0.0), &pc),
-            vec![0.5]
+            [0.5]
         );
         assert!(line_circle_intersections(DVec2::NAN, DVec2::ONE, &c).is_empty());
         let plane = Circle::new(DVec2::ZERO, f64::INFINITY);

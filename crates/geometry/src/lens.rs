@@ -2,7 +2,8 @@
 
 use crate::Circle;
 use crate::intersect::chord;
-use std::f64::consts::{PI, TAU};
+use crate::math::{atan2, hypot, sin};
+use core::f64::consts::{PI, TAU};
 
 /// `theta - sin(theta)`, accurate for small `theta` (series below 0.5, where direct
 /// evaluation would cancel).
@@ -16,7 +17,7 @@ fn theta_minus_sin(theta: f64) -> f64 {
                     - t2 * (1.0 / 362_880.0 - t2 * (1.0 / 39_916_800.0 - t2 / 6_227_020_800.0))));
         theta * t2 * series
     } else {
-        theta - theta.sin()
+        theta - sin(theta)
     }
 }
 
@@ -91,7 +92,7 @@ pub fn lens_area(a: &Circle, b: &Circle) -> f64 {
         return 0.0;
     }
     let delta = b.center - a.center;
-    let d = delta.x.hypot(delta.y);
+    let d = hypot(delta.x, delta.y);
     let r_min = ra.min(rb);
     if !d.is_finite() || r_min == 0.0 {
         return 0.0;
@@ -105,8 +106,8 @@ pub fn lens_area(a: &Circle, b: &Circle) -> f64 {
     }
     let c = chord(ra, rb, d);
     let (sa, sb) = (ra / c.scale, rb / c.scale);
-    let theta_a = 2.0 * c.h.atan2(c.x_a);
-    let theta_b = 2.0 * c.h.atan2(c.x_b);
+    let theta_a = 2.0 * atan2(c.h, c.x_a);
+    let theta_b = 2.0 * atan2(c.h, c.x_b);
     let scaled = circular_segment_area(sa, theta_a) + circular_segment_area(sb, theta_b);
     if scaled == 0.0 {
         return 0.0;

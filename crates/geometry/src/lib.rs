@@ -6,6 +6,10 @@
 //! Equation numbers refer to the T+LVFG paper ("Tracking with UAV using
 //! Tangent-plus-Lyapunov Vector Field Guidance"; `docs/equations.md` maps each to its code).
 //!
+//! Nothing allocates. With the default `std` feature the maths is `std`'s; without it the
+//! crate is `#![no_std]` (for flight software) and takes its maths from `libm`, whose
+//! results may differ from `std`'s in the last bits.
+//!
 //! # Catalogue
 //!
 //! | Module | Item | What it computes |
@@ -14,7 +18,7 @@
 //! | [`tangent`] | [`tangent_points`] | tangent points from a point to a circle, `(ccw, cw)` (eq. 5) |
 //! | [`bitangent`](mod@bitangent) | [`bitangent()`] | tangent segment between two circles for given turning directions (points allowed) |
 //! | | [`outer_tangents`], [`inner_tangents`] | the two outer / inner common tangents |
-//! | [`intersect`] | [`line_circle_intersections`], [`segment_circle_intersections`] | sorted hit parameters (eq. 20, section 4) |
+//! | [`intersect`] | [`line_circle_intersections`], [`segment_circle_intersections`] | sorted hit parameters, as [`Hits`] (0-2, no allocation; eq. 20, section 4) |
 //! | | [`segment_intersects_disc`] | does a segment touch a closed disc |
 //! | | [`circle_circle_intersections`] | intersection points of two circles (eq. 13) |
 //! | [`segment`] | [`segment_point_distance`], [`segment_closest_param`] | point-to-segment distance |
@@ -41,12 +45,15 @@
 //! assert!((standoff.signed_distance(ccw)).abs() < 1e-9);
 //! ```
 
+#![cfg_attr(not(feature = "std"), no_std)]
+
 pub mod angle;
 pub mod arc;
 pub mod bitangent;
 pub mod circle;
 pub mod intersect;
 pub mod lens;
+mod math;
 pub mod segment;
 pub mod tangent;
 
@@ -55,7 +62,7 @@ pub use arc::{TurnDirection, arc_length, sweep_angle};
 pub use bitangent::{TOUCH_TOL, bitangent, inner_tangents, outer_tangents};
 pub use circle::Circle;
 pub use intersect::{
-    circle_circle_intersections, line_circle_intersections, segment_circle_intersections,
+    Hits, circle_circle_intersections, line_circle_intersections, segment_circle_intersections,
     segment_intersects_disc,
 };
 pub use lens::{circular_segment_area, lens_area};

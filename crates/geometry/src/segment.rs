@@ -1,6 +1,7 @@
 //! Point-to-segment distance and the signed clearance of a segment from a circle.
 
 use crate::Circle;
+use crate::math::hypot;
 use glam::DVec2;
 
 /// Parameter `t` in [0, 1] of the point `a + t (b - a)` of segment `ab` closest to `p`.
@@ -17,7 +18,7 @@ use glam::DVec2;
 /// ```
 pub fn segment_closest_param(a: DVec2, b: DVec2, p: DVec2) -> f64 {
     let dir = b - a;
-    let len = dir.x.hypot(dir.y);
+    let len = hypot(dir.x, dir.y);
     if !(len > 0.0 && len.is_finite() && p.is_finite()) {
         return 0.0;
     }
@@ -48,21 +49,21 @@ pub fn segment_point_distance(a: DVec2, b: DVec2, p: DVec2) -> f64 {
         return f64::INFINITY;
     }
     let dir = b - a;
-    let len = dir.x.hypot(dir.y);
+    let len = hypot(dir.x, dir.y);
     let ap = p - a;
     let dist = if len > 0.0 && len.is_finite() {
         let u = dir / len;
         let along = ap.dot(u);
         if along <= 0.0 {
-            ap.x.hypot(ap.y)
+            hypot(ap.x, ap.y)
         } else if along >= len {
             let bp = p - b;
-            bp.x.hypot(bp.y)
+            hypot(bp.x, bp.y)
         } else {
             u.perp_dot(ap).abs()
         }
     } else {
-        ap.x.hypot(ap.y)
+        hypot(ap.x, ap.y)
     };
     if dist.is_nan() { f64::INFINITY } else { dist }
 }

@@ -1,6 +1,7 @@
 //! Tangent points from a point to a circle (eq. 5 of the paper).
 
 use crate::Circle;
+use crate::math::{hypot, sqrt};
 use glam::DVec2;
 
 /// Tangent points from `from` to `circle` (eq. 5), returned as `(ccw, cw)`.
@@ -34,13 +35,13 @@ use glam::DVec2;
 pub fn tangent_points(from: DVec2, circle: &Circle) -> Option<(DVec2, DVec2)> {
     let r = circle.effective_radius();
     let d = from - circle.center;
-    let dist = d.x.hypot(d.y);
+    let dist = hypot(d.x, d.y);
     // `r` is never NaN; `dist` is NaN only for NaN input, rejected by `is_finite`.
     if !dist.is_finite() || dist <= r || !circle.center.is_finite() {
         return None;
     }
     let q = r / dist; // in [0, 1)
-    let s = ((1.0 - q) * (1.0 + q)).sqrt();
+    let s = sqrt((1.0 - q) * (1.0 + q));
     let along = d * (q * q);
     let across = d.perp() * (q * s);
     let ccw = circle.center + along + across;

@@ -39,7 +39,7 @@ proptest! {
         let line = line_circle_intersections(a, b, &c);
         let seg = segment_circle_intersections(a, b, &c);
         let expected: Vec<f64> = line.into_iter().filter(|t| (0.0..=1.0).contains(t)).collect();
-        prop_assert_eq!(&seg, &expected);
+        prop_assert_eq!(seg.as_slice(), expected.as_slice());
         // A crossing implies the segment touches the disc.
         if !seg.is_empty() {
             prop_assert!(segment_intersects_disc(a, b, &c.inflated(1e-9 * c.radius.max(1.0))));
