@@ -9,6 +9,11 @@
 //! Everything is `f64` + [`glam::DVec2`]; no function panics or returns NaN for any input
 //! (degenerate input has a documented result).
 //!
+//! # Flight code: `no_std`, no allocation
+//! Without the default `std` feature the crate is `#![no_std]` and takes its maths from
+//! `libm` (results may then differ from `std`'s in the last bits); `Box<dyn GuidanceLaw>`
+//! and the English run summary ([`plus::ModeTally::sentence`]) need `std`.
+//!
 //! # Catalogue
 //! | Item | What | Paper |
 //! |---|---|---|
@@ -78,7 +83,10 @@
 //! assert!((tplus - asb_bound_tlvfg(40.0, 14.0, 1.0)).abs() < 1e-3); // 0.608 m
 //! ```
 
+#![cfg_attr(not(feature = "std"), no_std)]
+
 pub mod field;
+mod math;
 pub mod plus;
 pub mod prop3;
 pub mod uav;

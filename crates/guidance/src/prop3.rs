@@ -38,6 +38,7 @@
 //!   sample-aware aim that always reaches it.
 
 use crate::UavLimits;
+use crate::math::{acos, cbrt, cos, hypot, sqrt};
 use crate::uav::non_negative;
 
 /// Inputs of Prop. 3 made safe: NaN and negatives count as 0, and so does
@@ -75,7 +76,7 @@ pub fn asb_bound_tlvfg(radius_m: f64, speed_m_s: f64, dt_s: f64) -> f64 {
         return 0.0;
     }
     let h = 0.5 * l;
-    let hyp = r.hypot(h);
+    let hyp = hypot(r, h);
     if hyp.is_infinite() {
         // r huge and finite: sqrt(r^2 + h^2) - r ~ h^2 / (2 r), h^2 may overflow.
         return h / 2.0 * (h / r);
@@ -121,11 +122,11 @@ pub fn asb_lvfg(radius_m: f64, speed_m_s: f64, dt_s: f64) -> f64 {
     let disc = q * q + p * p * p;
     let t = if disc < 0.0 {
         let m = -p; // > 0 here
-        let arg = (-q / (m * m.sqrt())).clamp(-1.0, 1.0);
-        2.0 * m.sqrt() * (arg.acos() / 3.0).cos()
+        let arg = (-q / (m * sqrt(m))).clamp(-1.0, 1.0);
+        2.0 * sqrt(m) * cos(acos(arg) / 3.0)
     } else {
-        let s = disc.sqrt();
-        (-q + s).cbrt() + (-q - s).cbrt()
+        let s = sqrt(disc);
+        cbrt(-q + s) + cbrt(-q - s)
     };
     let mut e = (t + 1.0 / 6.0 - rs).clamp(0.0, 0.5);
     // Newton on g(e) = 2 (R + e) e (2R + e) - ((R + e)^2 + R^2), in units of L.

@@ -1,6 +1,7 @@
 //! Wind and target motion (eq. 9-10): the relative velocity and the wind-triangle heading
 //! that makes it point along a desired course.
 
+use crate::math::{asin, sqrt};
 use glam::DVec2;
 
 use crate::uav::non_negative;
@@ -119,7 +120,7 @@ pub fn solve_heading(
     let c_par = c.dot(u);
     let c_perp = c.dot(u.perp());
     if c_perp.abs() <= v {
-        let along = c_par + ((v - c_perp.abs()) * (v + c_perp.abs())).sqrt();
+        let along = c_par + sqrt((v - c_perp.abs()) * (v + c_perp.abs()));
         // A drift as fast as the UAV (to within 8 ulp in squared speed) against the
         // course leaves no relative speed along it: infeasible, whatever the rounding.
         let no_progress =
@@ -148,7 +149,7 @@ pub fn solve_heading(
     let c_len = c.length();
     let axis = c / c_len;
     let side = if axis.perp_dot(u) < 0.0 { -1.0 } else { 1.0 };
-    let half = (v / c_len).min(1.0).asin();
+    let half = asin((v / c_len).min(1.0));
     let edge = DVec2::from_angle(side * half).rotate(axis);
     let air_dir = side * edge.perp();
     HeadingSolution {

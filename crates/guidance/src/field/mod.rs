@@ -115,7 +115,8 @@ impl GuidanceMode {
 /// and the heading command that follows it.
 ///
 /// Implemented by [`crate::Lvfg`], [`crate::Tvfg`] and [`crate::TPlusLvfg`], and for `&L`
-/// and `Box<L>` (also `Box<dyn GuidanceLaw>`) so generic code takes trait objects.
+/// and (with the `std` feature) `Box<L>` (also `Box<dyn GuidanceLaw>`) so generic code
+/// takes trait objects.
 pub trait GuidanceLaw: Send + Sync {
     /// Desired direction of the relative velocity at `rel_pos` (UAV minus target): a unit
     /// vector, or zero where the law defines no direction. This is what the vector-field
@@ -141,6 +142,7 @@ impl<L: GuidanceLaw + ?Sized> GuidanceLaw for &L {
     }
 }
 
+#[cfg(feature = "std")]
 impl<L: GuidanceLaw + ?Sized> GuidanceLaw for Box<L> {
     fn field(&self, rel_pos: DVec2) -> DVec2 {
         (**self).field(rel_pos)

@@ -1,6 +1,7 @@
 //! Tangent vector field guidance, TVFG (eq. 5-7): fly straight at the tangent point of the
 //! standoff circle that matches the orbit direction (Prop. 1).
 
+use crate::math::{hypot, sqrt};
 use glam::DVec2;
 use standoff_geometry::{Circle, tangent_points, wrap_angle};
 
@@ -116,12 +117,12 @@ impl Tvfg {
         let r_sq = self.radius_m * self.radius_m;
         if !(1e-280..=1e280).contains(&dist_sq) || r_sq > 1e280 {
             let to_t = self.tangent_point(rel_pos)? - rel_pos;
-            return Some((unit_or_zero(to_t), to_t.x.hypot(to_t.y)));
+            return Some((unit_or_zero(to_t), hypot(to_t.x, to_t.y)));
         }
         if dist_sq <= r_sq {
             return None;
         }
-        let tangent_len = (dist_sq - r_sq).sqrt();
+        let tangent_len = sqrt(dist_sq - r_sq);
         let inv_dist_sq = 1.0 / dist_sq;
         let course = (rel_pos * -tangent_len
             + rel_pos.perp() * (self.direction.sign() * self.radius_m))
@@ -183,7 +184,7 @@ impl Tvfg {
             let r0_sq = self.radius_m * self.radius_m + 0.25 * step * step;
             // Intersection of |q| = r0 with |q - p| = step, on the orbit side.
             let a = (r * r + r0_sq - step * step) / (2.0 * r);
-            let h = (r0_sq - a * a).max(0.0).sqrt();
+            let h = sqrt((r0_sq - a * a).max(0.0));
             let q = a * e_r + h * e_side;
             let sol = solve_heading((q - p).normalize_or_zero(), drift, speed, cmd.heading_rad);
             if !sol.feasible {

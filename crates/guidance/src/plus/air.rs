@@ -1,6 +1,7 @@
 //! The air velocity that produces a desired relative velocity within the airspeed band
 //! (eq. P1 and P12 of [`crate::plus`]).
 
+use crate::math::sqrt;
 use glam::DVec2;
 
 /// Air velocity chosen by [`air_for_rel_vel`].
@@ -89,7 +90,7 @@ pub fn air_for_rel_vel(
         let d_perp = drift.dot(u.perp());
         let disc = (edge - d_perp.abs()) * (edge + d_perp.abs());
         if disc >= 0.0 {
-            let root = disc.sqrt();
+            let root = sqrt(disc);
             let best = [d_u + root, d_u - root]
                 .into_iter()
                 .filter(|s| *s > 0.0)

@@ -9,6 +9,7 @@
 //! (Levenberg-Marquardt) iteration on the box of limits, starting from a feasible plan and
 //! accepting only steps that lower `J`.
 
+use crate::math::{ceil, sqrt, square};
 use glam::DVec2;
 use standoff_geometry::{heading_vec, wrap_angle};
 
@@ -31,7 +32,7 @@ pub const MAX_HORIZON: usize = 24;
 /// ```
 pub fn full_turn_steps(limits: &UavLimits, dt_s: f64) -> usize {
     let turn = limits.turn_rate_limit_rad_s(speed_band(limits).0) * dt_s;
-    let steps = (std::f64::consts::TAU / turn).ceil();
+    let steps = ceil(core::f64::consts::TAU / turn);
     if steps.is_finite() && steps >= 2.0 {
         (steps as usize).min(MAX_HORIZON)
     } else if steps < 2.0 {
@@ -146,7 +147,7 @@ impl HorizonModel {
         for m in moves {
             theta += m.turn_rad;
             p += self.dt_s * (m.speed_m_s * heading_vec(theta) + self.drift_vel);
-            sum += (p.length() - self.radius_m).powi(2);
+            sum += square(p.length() - self.radius_m);
         }
         sum
     }
@@ -197,7 +198,7 @@ pub fn refine(model: &HorizonModel, moves: &mut [Move]) -> f64 {
     for (j, m) in moves.iter().enumerate() {
         start[j] = m.turn_rad;
         start[h + j] = m.speed_m_s;
-        tie[j] = TIE_WEIGHT * (m.speed_m_s * dt).powi(2);
+        tie[j] = TIE_WEIGHT * square(m.speed_m_s * dt);
         tie[h + j] = TIE_WEIGHT * dt * dt;
     }
     let total = |moves: &[Move]| {
@@ -205,8 +206,8 @@ pub fn refine(model: &HorizonModel, moves: &mut [Move]) -> f64 {
             .iter()
             .enumerate()
             .map(|(j, m)| {
-                tie[j] * (m.turn_rad - start[j]).powi(2)
-                    + tie[h + j] * (m.speed_m_s - start[h + j]).powi(2)
+                tie[j] * square(m.turn_rad - start[j])
+                    + tie[h + j] * square(m.speed_m_s - start[h + j])
             })
             .sum();
         model.cost(moves) + pull
@@ -348,7 +349,7 @@ fn cholesky_solve(
         if d.is_nan() || d <= 0.0 {
             return false;
         }
-        let d = d.sqrt();
+        let d = sqrt(d);
         a[j][j] = d;
         for i in (j + 1)..n {
             a[i][j] = (a[i][j] - dot(&a[i][..j], &a[j][..j])) / d;

@@ -155,6 +155,7 @@ pub mod air;
 pub mod fallback;
 pub mod horizon;
 pub mod orbit;
+mod phase_table;
 pub mod report;
 
 use glam::DVec2;

@@ -2,16 +2,15 @@
 //! schedule along the orbit, the heading rate it needs, and the plan (fly the orbit,
 //! adapt its radius, hold station or minimise the drift).
 
-use std::f64::consts::TAU;
-use std::sync::OnceLock;
+use crate::math::sqrt;
+use core::f64::consts::TAU;
 
 use glam::DVec2;
 use standoff_geometry::{angle_of, wrap_angle};
 
 use crate::{GuidanceMode, OrbitDirection, UavLimits};
 
-/// Phases sampled around the orbit by [`orbit_turn_ratio`].
-const PHASES: usize = 240;
+use super::phase_table::{PHASE_TANGENTS_CCW, PHASE_TANGENTS_CW, PHASES};
 /// Downwind airspeeds tried by [`plan_orbit`] across the speed band.
 const SPEED_STEPS: usize = 16;
 
@@ -43,7 +42,7 @@ pub(crate) fn schedule_at(
     if disc < 0.0 {
         return None;
     }
-    let s = d_t + disc.sqrt();
+    let s = d_t + sqrt(disc);
     (s > 0.0 && s.is_finite()).then_some((v, s))
 }
 
@@ -120,19 +119,13 @@ pub fn orbit_turn_ratio(
 const DPHI: f64 = TAU / PHASES as f64;
 
 /// Unit orbit tangents at the sampled phases relative to the drift axis,
-/// `from_angle(sigma dphi j)`, computed once for each direction with exactly the
-/// expression a per-call evaluation would use, so the bits are the same.
+/// `from_angle(sigma dphi j)`, for `j` in `0..PHASES` (240 phases sampled by
+/// [`orbit_turn_ratio`]): constants ([`super::phase_table`]) equal, bit for bit, to that
+/// expression evaluated at run time.
 fn phase_tangents(direction: OrbitDirection) -> &'static [DVec2; PHASES] {
-    static TANGENTS: OnceLock<[[DVec2; PHASES]; 2]> = OnceLock::new();
-    let [ccw, cw] = TANGENTS.get_or_init(|| {
-        [OrbitDirection::Ccw, OrbitDirection::Cw].map(|dir| {
-            let sigma = dir.sign();
-            std::array::from_fn(|j| DVec2::from_angle(sigma * DPHI * j as f64))
-        })
-    });
     match direction {
-        OrbitDirection::Ccw => ccw,
-        OrbitDirection::Cw => cw,
+        OrbitDirection::Ccw => &PHASE_TANGENTS_CCW,
+        OrbitDirection::Cw => &PHASE_TANGENTS_CW,
     }
 }
 
@@ -426,7 +419,7 @@ pub fn plan_orbit(
     // each turn-around (half a turn, pi / w) carries the UAV about (v_min - D) pi / w off
     // station. Hold station when that is less than the adapted orbit's excess radius.
     let w_lo = limits.turn_rate_limit_rad_s(lo);
-    let hold_excursion = (lo - dd) * std::f64::consts::PI / w_lo;
+    let hold_excursion = (lo - dd) * core::f64::consts::PI / w_lo;
     let adapted_excess = best.map_or(f64::INFINITY, |(r, _)| r - radius);
     if hold_excursion.is_finite() && hold_excursion < adapted_excess {
         return hold(hold_excursion);
@@ -482,6 +475,23 @@ mod tests {
     use approx::assert_abs_diff_eq;
 
     use crate::plus::tests::band_limits;
+
+    #[test]
+    fn phase_table_is_from_angle() {
+        // The constants are what the table built at first use held: the expression
+        // evaluated at run time, bit for bit, in both directions.
+        for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
+            let sigma = dir.sign();
+            for (j, t) in phase_tangents(dir).iter().enumerate() {
+                let runtime = DVec2::from_angle(sigma * DPHI * j as f64);
+                assert_eq!(
+                    (t.x.to_bits(), t.y.to_bits()),
+                    (runtime.x.to_bits(), runtime.y.to_bits()),
+                    "{dir:?} phase {j}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn p5_matches_the_heading_of_a_flown_relative_circle() {

@@ -1,5 +1,5 @@
 //! Counting the [`GuidanceMode`]s of a run and saying in one sentence what the law did
-//! (for run summaries).
+//! (for run summaries; the sentence needs the `std` feature).
 
 use crate::GuidanceMode;
 
@@ -72,6 +72,8 @@ impl ModeTally {
     /// One sentence for a summary's warnings, naming UAV `name` and the requested radius:
     /// that the orbit was infeasible and what the law did instead, with the share of
     /// samples in each fallback. `None` when every sample was nominal (or none recorded).
+    /// With the `std` feature only (it allocates the sentence).
+    #[cfg(feature = "std")]
     pub fn sentence(&self, name: &str, radius_m: f64) -> Option<String> {
         let total = self.total();
         if total == self.nominal {
