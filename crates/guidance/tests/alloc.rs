@@ -1,0 +1,196 @@
+//! The command path allocates nothing: every law flown for 10^4 samples under a counting
+//! global allocator, with zero allocations inside the loop.
+//!
+//! Its own test binary, the one exception to the crate's single integration binary
+//! (`tests/it/main.rs`): a `#[global_allocator]` is per binary, and counting every
+//! allocation of the `it` binary would count its other tests' too. The allocator is
+//! `stats_alloc`'s (a wrapper of the system allocator), since the workspace forbids the
+//! `unsafe` a hand-written one needs. One `#[test]` only, so no other test runs (and
+//! allocates) while a flight is counted.
+
+use glam::DVec2;
+use standoff_guidance::plus::ModeTally;
+use standoff_guidance::{
+    GuidanceInput, GuidanceLaw, GuidanceMode, InfeasibleOrbit, Lvfg, OrbitDirection, TPlusLvfg,
+    TangentAim, TlvfgPlus, Tvfg, UavLimits, UavState,
+};
+use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
+use std::alloc::System;
+
+#[global_allocator]
+static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
+
+/// Samples per flight.
+const STEPS: usize = 10_000;
+
+/// The airspeed band of `tlvfg-plus`'s tests: 10-20 m/s, 30 deg/s.
+fn band() -> UavLimits {
+    UavLimits {
+        speed_min_m_s: 10.0,
+        speed_max_m_s: 20.0,
+        turn_rate_max_rad_s: 30f64.to_radians(),
+        min_turn_radius_m: None,
+    }
+}
+
+/// A flight: target from the origin at `target_vel`, in `wind_vel`, sampled every `dt_s`.
+struct Case<'a> {
+    name: &'static str,
+    law: &'a dyn GuidanceLaw,
+    target_vel: DVec2,
+    wind_vel: DVec2,
+    dt_s: f64,
+}
+
+/// Flies `case` for [`STEPS`] samples from 200 m east, heading north; returns the
+/// allocations, reallocations and bytes allocated inside the loop, and the modes seen.
+fn fly(case: &Case<'_>) -> (usize, usize, usize, ModeTally) {
+    let limits = band();
+    let mut uav = UavState::new(DVec2::new(200.0, 0.0), 90f64.to_radians(), 14.0);
+    let mut target_pos = DVec2::ZERO;
+    let mut modes = ModeTally::default();
+    let region = Region::new(GLOBAL);
+    for _ in 0..STEPS {
+        let input = GuidanceInput {
+            rel_pos: uav.pos - target_pos,
+            target_vel: case.target_vel,
+            wind_vel: case.wind_vel,
+            uav,
+            limits,
+            dt_s: case.dt_s,
+        };
+        let cmd = case.law.command(&input);
+        modes.record(cmd.mode);
+        uav.step(&cmd, &limits, case.wind_vel, case.dt_s);
+        target_pos += case.dt_s * case.target_vel;
+    }
+    let stats = region.change();
+    assert!(uav.pos.is_finite(), "{}", case.name);
+    (
+        stats.allocations,
+        stats.reallocations,
+        stats.bytes_allocated,
+        modes,
+    )
+}
+
+#[test]
+fn no_law_allocates_on_the_command_path() {
+    let lvfg = Lvfg::new(30.0, OrbitDirection::Ccw);
+    let tvfg = Tvfg::new(30.0, OrbitDirection::Ccw);
+    let tplus = TPlusLvfg::new(30.0, OrbitDirection::Ccw);
+    let chord = TPlusLvfg::new(30.0, OrbitDirection::Cw).with_aim(TangentAim::ChordMidpoint);
+    let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    let p14 = plus.with_infeasible_orbit(InfeasibleOrbit::TurnLimited);
+    let adapt = plus.with_infeasible_orbit(InfeasibleOrbit::AdaptRadius);
+    let target = DVec2::new(5.0, 0.0);
+    let calm = DVec2::ZERO;
+    let cases = [
+        Case {
+            name: "lvfg",
+            law: &lvfg,
+            target_vel: target,
+            wind_vel: calm,
+            dt_s: 1.0,
+        },
+        Case {
+            name: "tvfg",
+            law: &tvfg,
+            target_vel: target,
+            wind_vel: calm,
+            dt_s: 1.0,
+        },
+        Case {
+            name: "tlvfg",
+            law: &tplus,
+            target_vel: target,
+            wind_vel: calm,
+            dt_s: 1.0,
+        },
+        Case {
+            name: "tlvfg chord",
+            law: &chord,
+            target_vel: target,
+            wind_vel: calm,
+            dt_s: 1.0,
+        },
+        // The infeasible circle: the receding horizon refines the turn-limited orbit, with
+        // 12 samples per plan at dt 1 s and the longest plan, 24, at dt 0.5 s.
+        Case {
+            name: "tlvfg-plus",
+            law: &plus,
+            target_vel: target,
+            wind_vel: calm,
+            dt_s: 1.0,
+        },
+        Case {
+            name: "tlvfg-plus dt 0.5",
+            law: &plus,
+            target_vel: target,
+            wind_vel: calm,
+            dt_s: 0.5,
+        },
+        // Stationary target in 13 m/s wind: station keeping, refined from two starts.
+        Case {
+            name: "tlvfg-plus hold",
+            law: &plus,
+            target_vel: calm,
+            wind_vel: DVec2::new(13.0, 0.0),
+            dt_s: 1.0,
+        },
+        // Drift above the airspeed band: minimum drift.
+        Case {
+            name: "tlvfg-plus drift",
+            law: &plus,
+            target_vel: calm,
+            wind_vel: DVec2::new(22.0, 0.0),
+            dt_s: 1.0,
+        },
+        Case {
+            name: "tlvfg-plus P14",
+            law: &p14,
+            target_vel: target,
+            wind_vel: calm,
+            dt_s: 1.0,
+        },
+        Case {
+            name: "tlvfg-plus adapt",
+            law: &adapt,
+            target_vel: target,
+            wind_vel: calm,
+            dt_s: 1.0,
+        },
+        // The nominal orbit: a stationary target in calm air.
+        Case {
+            name: "tlvfg-plus nominal",
+            law: &plus,
+            target_vel: calm,
+            wind_vel: calm,
+            dt_s: 1.0,
+        },
+    ];
+    for case in &cases {
+        let (allocs, reallocs, bytes, modes) = fly(case);
+        assert_eq!(
+            (allocs, reallocs, bytes),
+            (0, 0, 0),
+            "{}: allocations, reallocations, bytes in {STEPS} commands",
+            case.name
+        );
+        assert_eq!(modes.total(), STEPS as u64);
+        // The flights reach the paths they are meant to exercise.
+        let seen = match case.name {
+            "tlvfg-plus" | "tlvfg-plus dt 0.5" | "tlvfg-plus P14" => modes.turn_limited,
+            "tlvfg-plus hold" => modes.station_keeping,
+            "tlvfg-plus drift" => modes.minimum_drift,
+            "tlvfg-plus adapt" => modes.radius_adapted,
+            _ => modes.nominal,
+        };
+        assert!(seen > STEPS as u64 / 2, "{}: {modes:?}", case.name);
+    }
+    // The counter counts: an allocation in the region shows.
+    let region = Region::new(GLOBAL);
+    let v = std::hint::black_box(vec![GuidanceMode::Nominal; 3]);
+    assert!(region.change().allocations >= 1);
+    drop(v);
+}
