@@ -12,14 +12,14 @@
 //!   a planning cycle every step, 50 candidates) with its 100 particles and with 10^4.
 //! - `obstacles_fig15a/<wind>`: [`standoff_sim::run`] of `scenarios/fig15a.toml` (three
 //!   no-fly circles, 300 steps, the exact planner every step and the obstacle guard every
-//!   sample) in calm air, where the guard never overrides, and in 3 m/s toward 90 deg, where
-//!   it does.
+//!   sample) in calm air, where the guard never overrides, and as `fig15a-wind3` (3 m/s
+//!   toward 90 deg), where it does.
 
 // criterion_group!/criterion_main! generate undocumented items.
 #![allow(missing_docs)]
 
 use std::hint::black_box;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use standoff_benches::{LAWS, fly_guidance_only, law, limits, scenario_toml, start_state};
@@ -55,18 +55,14 @@ fn bench_simulator(c: &mut Criterion) {
     }
     group.finish();
 
-    let path = Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../scenarios/fig14-kouvola.toml"
-    ));
-    let text = std::fs::read_to_string(path).expect("scenarios/fig14-kouvola.toml is readable");
+    let (path, text) = shipped("fig14-kouvola");
     let mut group = c.benchmark_group("tracking_fig14");
     group.sample_size(20);
     group.throughput(Throughput::Elements(300));
     for particles in [100, 10_000] {
         let text = text.replace("particles = 100\n", &format!("particles = {particles}\n"));
         let scenario =
-            standoff_sim::parse_scenario(&text, path).expect("the fig14 scenario is valid");
+            standoff_sim::parse_scenario(&text, &path).expect("the fig14 scenario is valid");
         assert_eq!(scenario.predictor().map(|p| p.particles), Some(particles));
         group.bench_function(format!("particles_{particles}"), |b| {
             b.iter(|| standoff_sim::run(black_box(&scenario)))
@@ -74,26 +70,25 @@ fn bench_simulator(c: &mut Criterion) {
     }
     group.finish();
 
-    let path = Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../scenarios/fig15a.toml"
-    ));
-    let text = std::fs::read_to_string(path).expect("scenarios/fig15a.toml is readable");
     let mut group = c.benchmark_group("obstacles_fig15a");
     group.sample_size(20);
     group.throughput(Throughput::Elements(300));
-    for (name, wind) in [
-        ("calm", ""),
-        (
-            "wind3_toward90",
-            "\n[wind]\nspeed_m_s = 3.0\ntoward_deg = 90.0\n",
-        ),
-    ] {
-        let scenario = standoff_sim::parse_scenario(&format!("{text}{wind}"), path)
-            .expect("the fig15a scenario is valid");
+    for (name, file) in [("calm", "fig15a"), ("wind3_toward90", "fig15a-wind3")] {
+        let (path, text) = shipped(file);
+        let scenario = standoff_sim::parse_scenario(&text, &path).expect("the scenario is valid");
         group.bench_function(name, |b| b.iter(|| standoff_sim::run(black_box(&scenario))));
     }
     group.finish();
+}
+
+/// The path and text of `scenarios/<name>.toml`.
+fn shipped(name: &str) -> (PathBuf, String) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios")
+        .join(format!("{name}.toml"));
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("scenarios/{name}.toml is not readable: {e}"));
+    (path, text)
 }
 
 criterion_group!(benches, bench_simulator);
