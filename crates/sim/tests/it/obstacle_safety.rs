@@ -131,7 +131,8 @@ fn case(law: &str, seed: u64) -> Case {
         }
     }
     let radius: f64 = rng.random_range(20.0..80.0);
-    // The start: one margin outside every inflated disc.
+    // The start: one margin outside every inflated disc (the condition; the guard's
+    // derivation covers 1 m more, so this also probes the edge of what is derived).
     let start = loop {
         let p = [
             rng.random_range(-500.0..500.0),
