@@ -131,7 +131,7 @@ fn case(law: &str, seed: u64) -> Case {
         }
     }
     let radius: f64 = rng.random_range(20.0..80.0);
-    // The start: one margin outside every inflated disc (the condition; the guard's
+    // The start: one margin outside every inflated disc (the stated condition; the guard's
     // derivation covers 1 m more, so this also probes the edge of what is derived).
     let start = loop {
         let p = [
