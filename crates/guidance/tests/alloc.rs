@@ -10,6 +10,7 @@
 
 use glam::DVec2;
 use standoff_guidance::plus::ModeTally;
+use standoff_guidance::plus::horizon::HorizonScratch;
 use standoff_guidance::{
     GuidanceInput, GuidanceLaw, GuidanceMode, InfeasibleOrbit, Lvfg, OrbitDirection, TPlusLvfg,
     TangentAim, TlvfgPlus, Tvfg, UavLimits, UavState,
@@ -115,20 +116,14 @@ fn no_law_allocates_on_the_command_path() {
             dt_s: 1.0,
         },
         // The infeasible circle: the receding horizon refines the turn-limited orbit, with
-        // 12 samples per plan at dt 1 s and the longest plan, 24, at dt 0.5 s.
+        // 12 samples per plan at dt 1 s (the longest plan, 24 samples, at dt 0.5 s below,
+        // with `command_with`).
         Case {
             name: "tlvfg-plus",
             law: &plus,
             target_vel: target,
             wind_vel: calm,
             dt_s: 1.0,
-        },
-        Case {
-            name: "tlvfg-plus dt 0.5",
-            law: &plus,
-            target_vel: target,
-            wind_vel: calm,
-            dt_s: 0.5,
         },
         // Stationary target in 13 m/s wind: station keeping, refined from two starts.
         Case {
@@ -180,7 +175,7 @@ fn no_law_allocates_on_the_command_path() {
         assert_eq!(modes.total(), STEPS as u64);
         // The flights reach the paths they are meant to exercise.
         let seen = match case.name {
-            "tlvfg-plus" | "tlvfg-plus dt 0.5" | "tlvfg-plus P14" => modes.turn_limited,
+            "tlvfg-plus" | "tlvfg-plus P14" => modes.turn_limited,
             "tlvfg-plus hold" => modes.station_keeping,
             "tlvfg-plus drift" => modes.minimum_drift,
             "tlvfg-plus adapt" => modes.radius_adapted,
@@ -188,6 +183,36 @@ fn no_law_allocates_on_the_command_path() {
         };
         assert!(seen > STEPS as u64 / 2, "{}: {modes:?}", case.name);
     }
+    // tlvfg-plus with the receding horizon's working memory from the caller, made before
+    // the loop, and its longest plans (24 samples at dt 0.5 s): no allocation either.
+    let mut scratch = Box::new(HorizonScratch::new());
+    let limits = band();
+    let mut uav = UavState::new(DVec2::new(200.0, 0.0), 90f64.to_radians(), 14.0);
+    let mut target_pos = DVec2::ZERO;
+    let region = Region::new(GLOBAL);
+    for _ in 0..STEPS {
+        let input = GuidanceInput {
+            rel_pos: uav.pos - target_pos,
+            target_vel: target,
+            wind_vel: calm,
+            uav,
+            limits,
+            dt_s: 0.5,
+        };
+        let cmd = plus.command_with(&input, &mut scratch);
+        uav.step(&cmd, &limits, calm, 0.5);
+        target_pos += 0.5 * target;
+    }
+    let stats = region.change();
+    assert_eq!(
+        (
+            stats.allocations,
+            stats.reallocations,
+            stats.bytes_allocated
+        ),
+        (0, 0, 0),
+        "command_with"
+    );
     // The counter counts: an allocation in the region shows.
     let region = Region::new(GLOBAL);
     let v = std::hint::black_box(vec![GuidanceMode::Nominal; 3]);

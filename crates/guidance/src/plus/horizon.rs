@@ -183,24 +183,132 @@ impl HorizonModel {
 /// assert!(refined < 0.01 * straight);
 /// assert!(plan.iter().all(|m| m.turn_rad > 0.0 && m.turn_rad <= 0.5));
 /// ```
+// Never inlined: the working memory is then on this frame only, not on its callers'
+// (whose other paths, `refine_with` with the caller's memory, need little stack).
+#[inline(never)]
 pub fn refine(model: &HorizonModel, moves: &mut [Move]) -> f64 {
+    refine_with(model, moves, &mut HorizonScratch::new())
+}
+
+/// Variables of the longest plan: a turn and an airspeed per move.
+const MAX_VARS: usize = 2 * MAX_HORIZON;
+
+/// Entries of the lower triangle of the normal matrix of the longest plan.
+const MAX_TRI: usize = MAX_VARS * (MAX_VARS + 1) / 2;
+
+/// The working memory of [`refine_with`] (about 13 KB: the Cholesky factor of the normal
+/// matrix of the longest plan, 1176 `f64`, is most of it), so that a caller with a small
+/// stack (a flight-controller task) can keep it elsewhere and reuse it from command to
+/// command. [`refine`] makes one on its own stack. Its content between calls does not
+/// matter: every entry is written before it is read, so results are the same whatever
+/// plans it held before.
+///
+/// ```
+/// use standoff_guidance::plus::horizon::HorizonScratch;
+/// let scratch = Box::new(HorizonScratch::new()); // once, at start-up
+/// assert!(size_of::<HorizonScratch>() < 14 * 1024);
+/// # drop(scratch);
+/// ```
+#[derive(Clone)]
+pub struct HorizonScratch {
+    start: [f64; MAX_VARS],
+    tie: [f64; MAX_VARS],
+    lin: Linearisation,
+    row: [f64; MAX_VARS],
+    grad: [f64; MAX_VARS],
+    free: [usize; MAX_VARS],
+    normal: [f64; MAX_TRI],
+    step: [f64; MAX_VARS],
+    trial: [Move; MAX_HORIZON],
+}
+
+impl HorizonScratch {
+    /// Zeroed working memory.
+    pub const fn new() -> Self {
+        const ZERO: Move = Move {
+            turn_rad: 0.0,
+            speed_m_s: 0.0,
+        };
+        Self {
+            start: [0.0; MAX_VARS],
+            tie: [0.0; MAX_VARS],
+            lin: Linearisation {
+                res: [0.0; MAX_HORIZON],
+                radial: [DVec2::ZERO; MAX_HORIZON],
+                headings: [DVec2::ZERO; MAX_HORIZON],
+            },
+            row: [0.0; MAX_VARS],
+            grad: [0.0; MAX_VARS],
+            free: [0; MAX_VARS],
+            normal: [0.0; MAX_TRI],
+            step: [0.0; MAX_VARS],
+            trial: [ZERO; MAX_HORIZON],
+        }
+    }
+}
+
+impl Default for HorizonScratch {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl core::fmt::Debug for HorizonScratch {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str("HorizonScratch")
+    }
+}
+
+/// [`refine`] with the working memory `scratch` (reused, never allocated): the same
+/// result, bit for bit, with a few hundred bytes of stack.
+///
+/// The Jacobian is never stored: its rows are rebuilt from the linearisation's radials
+/// and headings and summed into the gradient and the normal matrix in row order, which is
+/// the order (and so the rounding) of the sums over the rows of a stored Jacobian. The
+/// normal matrix (lower triangle, row by row) is rebuilt for each damping try and factored
+/// in place.
+///
+/// ```
+/// use glam::DVec2;
+/// use standoff_guidance::UavLimits;
+/// use standoff_guidance::plus::horizon::{HorizonModel, HorizonScratch, Move, refine, refine_with};
+/// let model = HorizonModel { rel_pos: DVec2::new(30.0, 0.0), heading_rad: 1.7,
+///     drift_vel: DVec2::ZERO, dt_s: 1.0, radius_m: 30.0,
+///     limits: UavLimits::constant_speed(10.0, 0.5) };
+/// let mut scratch = HorizonScratch::new();
+/// let mut a = [Move { turn_rad: 0.0, speed_m_s: 10.0 }; 8];
+/// let mut b = a;
+/// assert_eq!(refine_with(&model, &mut a, &mut scratch), refine(&model, &mut b));
+/// assert_eq!(a, b);
+/// ```
+pub fn refine_with(model: &HorizonModel, moves: &mut [Move], scratch: &mut HorizonScratch) -> f64 {
     model.project(moves);
     let h = moves.len().min(MAX_HORIZON);
     let moves = &mut moves[..h];
     if h == 0 || !model.is_valid() || !model.cost(moves).is_finite() {
         return model.cost(moves);
     }
+    let HorizonScratch {
+        start,
+        tie,
+        lin,
+        row,
+        grad,
+        free,
+        normal,
+        step,
+        trial,
+    } = scratch;
     let n = 2 * h;
     let dt = model.dt_s;
     // Tie-break toward the start (P15): weight per variable, in m^2 per unit^2.
-    let mut start = [0.0; 2 * MAX_HORIZON];
-    let mut tie = [0.0; 2 * MAX_HORIZON];
     for (j, m) in moves.iter().enumerate() {
         start[j] = m.turn_rad;
         start[h + j] = m.speed_m_s;
         tie[j] = TIE_WEIGHT * square(m.speed_m_s * dt);
         tie[h + j] = TIE_WEIGHT * dt * dt;
     }
+    let (start, tie) = (&start[..n], &tie[..n]);
     let total = |moves: &[Move]| {
         let pull: f64 = moves
             .iter()
@@ -213,28 +321,30 @@ pub fn refine(model: &HorizonModel, moves: &mut [Move]) -> f64 {
         model.cost(moves) + pull
     };
     let mut cost = total(moves);
-    let mut res = [0.0; MAX_HORIZON];
-    let mut jac = [[0.0; 2 * MAX_HORIZON]; MAX_HORIZON];
-    let mut grad = [0.0; 2 * MAX_HORIZON];
-    let mut free = [0usize; 2 * MAX_HORIZON];
-    let mut gauss = [[0.0; 2 * MAX_HORIZON]; 2 * MAX_HORIZON];
-    let mut normal = [[0.0; 2 * MAX_HORIZON]; 2 * MAX_HORIZON];
-    let mut step = [0.0; 2 * MAX_HORIZON];
-    let mut trial = [Move::default(); MAX_HORIZON];
     let mut lambda = 1e-3;
     for _ in 0..MAX_ITERATIONS {
-        linearise(model, moves, &mut res, &mut jac);
-        for (c, g) in grad[..n].iter_mut().enumerate() {
+        lin.update(model, moves);
+        // Gradient J^T r (+ the tie), summed over the rows in order (as `Iterator::sum`
+        // does, from -0.0).
+        let grad = &mut grad[..n];
+        grad.fill(-0.0);
+        for j in 0..h {
+            lin.jacobian_row(moves, j, dt, &mut row[..n]);
+            for (g, &x) in grad.iter_mut().zip(&row[..n]) {
+                *g += x * lin.res[j];
+            }
+        }
+        for (c, g) in grad.iter_mut().enumerate() {
             let value = if c < h {
                 moves[c].turn_rad
             } else {
                 moves[c - h].speed_m_s
             };
-            *g = (0..h).map(|j| jac[j][c] * res[j]).sum::<f64>() + tie[c] * (value - start[c]);
+            *g += tie[c] * (value - start[c]);
         }
         // Free set: drop variables held at a limit by a gradient pointing outward.
         let mut nf = 0;
-        for (c, &g) in grad[..n].iter().enumerate() {
+        for (c, &g) in grad.iter().enumerate() {
             let (value, lo, hi) = bounds(model, moves, c);
             let pinned = (value <= lo && g > 0.0) || (value >= hi && g < 0.0);
             if !pinned {
@@ -245,28 +355,34 @@ pub fn refine(model: &HorizonModel, moves: &mut [Move]) -> f64 {
         if nf == 0 {
             break;
         }
-        // J^T J + tie over the free variables (lower triangle), damped below per try.
-        for a in 0..nf {
-            for b in 0..=a {
-                let (ca, cb) = (free[a], free[b]);
-                gauss[a][b] = (0..h).map(|j| jac[j][ca] * jac[j][cb]).sum();
-            }
-            gauss[a][a] += tie[free[a]];
-        }
+        let free = &free[..nf];
         let mut improved = false;
         for _ in 0..MAX_DAMPING_TRIES {
-            for a in 0..nf {
-                normal[a][..a].copy_from_slice(&gauss[a][..a]);
-                normal[a][a] = gauss[a][a] + (lambda * gauss[a][a] + 1e-12);
-                step[a] = -grad[free[a]];
+            // J^T J + tie over the free variables (lower triangle), damped.
+            let normal = &mut normal[..nf * (nf + 1) / 2];
+            normal.fill(-0.0);
+            for j in 0..h {
+                lin.jacobian_row(moves, j, dt, &mut row[..n]);
+                let mut k = 0;
+                for (a, &ca) in free.iter().enumerate() {
+                    for &cb in &free[..=a] {
+                        normal[k] += row[ca] * row[cb];
+                        k += 1;
+                    }
+                }
             }
-            if !cholesky_solve(&mut normal, &mut step, nf) {
+            for (a, &ca) in free.iter().enumerate() {
+                let d = tri_index(a, a);
+                let gauss = normal[d] + tie[ca];
+                normal[d] = gauss + (lambda * gauss + 1e-12);
+                step[a] = -grad[ca];
+            }
+            if !cholesky_solve(normal, &mut step[..nf]) {
                 lambda *= 10.0;
                 continue;
             }
             trial[..h].copy_from_slice(moves);
-            for a in 0..nf {
-                let c = free[a];
+            for (a, &c) in free.iter().enumerate() {
                 if c < h {
                     trial[c].turn_rad += step[a];
                 } else {
@@ -292,8 +408,57 @@ pub fn refine(model: &HorizonModel, moves: &mut [Move]) -> f64 {
     model.cost(moves)
 }
 
+/// Position of entry `(i, j)`, `j <= i`, of a lower triangle stored row by row.
+fn tri_index(i: usize, j: usize) -> usize {
+    i * (i + 1) / 2 + j
+}
+
+/// What the Jacobian of a plan of at most [`MAX_HORIZON`] moves is built from: the
+/// residuals `r_j = |p_{j+1}| - R`, the unit radials `n_j` (zero at the target) and the
+/// unit heading vectors flown.
+#[derive(Clone)]
+struct Linearisation {
+    res: [f64; MAX_HORIZON],
+    radial: [DVec2; MAX_HORIZON],
+    headings: [DVec2; MAX_HORIZON],
+}
+
+impl Linearisation {
+    /// Linearises the plan `moves` (at most [`MAX_HORIZON`] long; the positions go
+    /// through `radial`).
+    fn update(&mut self, model: &HorizonModel, moves: &[Move]) {
+        let h = moves.len().min(MAX_HORIZON);
+        model.roll_out(&moves[..h], &mut self.radial, &mut self.headings);
+        for j in 0..h {
+            let pos = self.radial[j];
+            let r = pos.length();
+            self.res[j] = r - model.radius_m;
+            self.radial[j] = if r > 0.0 { pos / r } else { DVec2::ZERO };
+        }
+    }
+
+    /// Row `j` of the Jacobian of the residuals of `moves` (`h` long, `out` `2 h` long):
+    /// columns the turns `0..h`, then the speeds `h..2h`, zero beyond sample `j`.
+    fn jacobian_row(&self, moves: &[Move], j: usize, dt: f64, out: &mut [f64]) {
+        let h = moves.len();
+        let radial = self.radial[j];
+        let mut turn_sum = DVec2::ZERO;
+        for i in (0..=j).rev() {
+            let e = self.headings[i];
+            turn_sum += moves[i].speed_m_s * e.perp();
+            out[i] = dt * radial.dot(turn_sum);
+            out[h + i] = dt * radial.dot(e);
+        }
+        for c in (j + 1)..h {
+            out[c] = 0.0;
+            out[h + c] = 0.0;
+        }
+    }
+}
+
 /// Residuals `r_j = |p_{j+1}| - R` of the plan `moves` (at most [`MAX_HORIZON`] long)
 /// and their Jacobian: row `j`, columns the turns `0..h`, then the speeds `h..2h`.
+#[cfg(test)]
 fn linearise(
     model: &HorizonModel,
     moves: &[Move],
@@ -301,25 +466,11 @@ fn linearise(
     jac: &mut [[f64; 2 * MAX_HORIZON]; MAX_HORIZON],
 ) {
     let h = moves.len().min(MAX_HORIZON);
-    let mut pos = [DVec2::ZERO; MAX_HORIZON];
-    let mut headings = [DVec2::ZERO; MAX_HORIZON];
-    model.roll_out(&moves[..h], &mut pos, &mut headings);
-    let dt = model.dt_s;
+    let mut lin = HorizonScratch::new().lin;
+    lin.update(model, &moves[..h]);
     for j in 0..h {
-        let r = pos[j].length();
-        res[j] = r - model.radius_m;
-        let radial = if r > 0.0 { pos[j] / r } else { DVec2::ZERO };
-        let mut turn_sum = DVec2::ZERO;
-        for i in (0..=j).rev() {
-            let e = headings[i];
-            turn_sum += moves[i].speed_m_s * e.perp();
-            jac[j][i] = dt * radial.dot(turn_sum);
-            jac[j][h + i] = dt * radial.dot(e);
-        }
-        for c in (j + 1)..h {
-            jac[j][c] = 0.0;
-            jac[j][h + c] = 0.0;
-        }
+        res[j] = lin.res[j];
+        lin.jacobian_row(&moves[..h], j, model.dt_s, &mut jac[j][..2 * h]);
     }
 }
 
@@ -335,32 +486,33 @@ fn bounds(model: &HorizonModel, moves: &[Move], c: usize) -> (f64, f64, f64) {
     }
 }
 
-/// Solves `a x = b` for the leading `n x n` block of the symmetric positive definite `a`
-/// in place (Cholesky; `a` is overwritten, `b` becomes `x`). False if `a` is not
-/// numerically positive definite.
-fn cholesky_solve(
-    a: &mut [[f64; 2 * MAX_HORIZON]; 2 * MAX_HORIZON],
-    b: &mut [f64; 2 * MAX_HORIZON],
-    n: usize,
-) -> bool {
+/// Solves `a x = b` for the symmetric positive definite `a` of `b.len() = n` rows, given
+/// as its lower triangle row by row (`n (n + 1) / 2` entries), in place (Cholesky; `a`
+/// becomes its factor, `b` becomes `x`). False if `a` is not numerically positive definite.
+fn cholesky_solve(a: &mut [f64], b: &mut [f64]) -> bool {
+    let n = b.len();
     let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
     for j in 0..n {
-        let d = a[j][j] - dot(&a[j][..j], &a[j][..j]);
+        let rj = tri_index(j, 0);
+        let d = a[rj + j] - dot(&a[rj..rj + j], &a[rj..rj + j]);
         if d.is_nan() || d <= 0.0 {
             return false;
         }
         let d = sqrt(d);
-        a[j][j] = d;
+        a[rj + j] = d;
         for i in (j + 1)..n {
-            a[i][j] = (a[i][j] - dot(&a[i][..j], &a[j][..j])) / d;
+            let ri = tri_index(i, 0);
+            let v = (a[ri + j] - dot(&a[ri..ri + j], &a[rj..rj + j])) / d;
+            a[ri + j] = v;
         }
     }
     for i in 0..n {
-        b[i] = (b[i] - dot(&a[i][..i], &b[..i])) / a[i][i];
+        let ri = tri_index(i, 0);
+        b[i] = (b[i] - dot(&a[ri..ri + i], &b[..i])) / a[ri + i];
     }
     for i in (0..n).rev() {
-        let s: f64 = ((i + 1)..n).map(|k| a[k][i] * b[k]).sum();
-        b[i] = (b[i] - s) / a[i][i];
+        let s: f64 = ((i + 1)..n).map(|k| a[tri_index(k, i)] * b[k]).sum();
+        b[i] = (b[i] - s) / a[tri_index(i, i)];
     }
     true
 }

@@ -328,6 +328,7 @@ impl TlvfgPlus {
         &self,
         input: &GuidanceInput,
         starts: &[&dyn Fn(&GuidanceInput) -> GuidanceCommand],
+        mut scratch: Option<&mut horizon::HorizonScratch>,
     ) -> GuidanceCommand {
         let first = starts[0](input);
         let model = horizon::HorizonModel {
@@ -362,7 +363,10 @@ impl TlvfgPlus {
                 };
                 sample.rel_pos += sample.uav.pos - before.pos - input.dt_s * input.target_vel;
             }
-            let cost = horizon::refine(&model, moves);
+            let cost = match scratch.as_deref_mut() {
+                Some(scratch) => horizon::refine_with(&model, moves, scratch),
+                None => horizon::refine(&model, moves),
+            };
             if best.is_none_or(|(c, _)| cost < c) {
                 best = Some((cost, moves[0]));
             }
@@ -419,15 +423,58 @@ impl GuidanceLaw for TlvfgPlus {
             .field(rel_pos)
     }
 
-    /// Plans ([`TlvfgPlus::plan`]) and flies the mode chosen. Always finite.
+    /// Plans ([`TlvfgPlus::plan`]) and flies the mode chosen. Always finite. The receding
+    /// horizon's working memory (13 KB) is then on the stack; [`TlvfgPlus::command_with`]
+    /// takes it from the caller.
     fn command(&self, input: &GuidanceInput) -> GuidanceCommand {
+        self.command_in(input, None)
+    }
+
+    fn radius_m(&self) -> f64 {
+        self.radius_m
+    }
+}
+
+impl TlvfgPlus {
+    /// [`GuidanceLaw::command`] with the receding horizon's working memory `scratch`
+    /// (made once, e.g. at start-up, and reused): the same command, bit for bit, within a
+    /// few KB of stack (`docs/performance.md`), for flight-controller tasks with small
+    /// stacks.
+    ///
+    /// ```
+    /// use glam::DVec2;
+    /// use standoff_guidance::*;
+    /// use standoff_guidance::plus::horizon::HorizonScratch;
+    /// let law = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    /// let mut scratch = Box::new(HorizonScratch::new());
+    /// let input = GuidanceInput { rel_pos: DVec2::new(33.0, 4.0), target_vel: DVec2::new(5.0, 0.0),
+    ///     wind_vel: DVec2::ZERO, uav: UavState::new(DVec2::new(33.0, 4.0), 1.6, 14.0),
+    ///     limits: UavLimits { speed_min_m_s: 10.0, speed_max_m_s: 20.0,
+    ///         turn_rate_max_rad_s: 30f64.to_radians(), min_turn_radius_m: None },
+    ///     dt_s: 0.25 };
+    /// assert_eq!(law.command_with(&input, &mut scratch), law.command(&input));
+    /// ```
+    pub fn command_with(
+        &self,
+        input: &GuidanceInput,
+        scratch: &mut horizon::HorizonScratch,
+    ) -> GuidanceCommand {
+        self.command_in(input, Some(scratch))
+    }
+
+    /// The command, with the caller's working memory for the receding horizon, if any.
+    fn command_in(
+        &self,
+        input: &GuidanceInput,
+        scratch: Option<&mut horizon::HorizonScratch>,
+    ) -> GuidanceCommand {
         let plan = self.plan(input);
         let receding = self.infeasible == InfeasibleOrbit::RecedingHorizon;
         let p14 = |i: &GuidanceInput| self.turn_limited_command(i, &plan);
         let hold = |i: &GuidanceInput| station_keeping(i, self.radius_m);
         match plan.mode {
             GuidanceMode::RadiusAdapted { .. } | GuidanceMode::TurnLimited { .. } if receding => {
-                self.receding_command(input, &[&p14])
+                self.receding_command(input, &[&p14], scratch)
             }
             GuidanceMode::RadiusAdapted { .. }
                 if self.infeasible == InfeasibleOrbit::TurnLimited =>
@@ -441,15 +488,11 @@ impl GuidanceLaw for TlvfgPlus {
             GuidanceMode::TurnLimited { .. } => p14(input),
             // The inexact hold below `v_min` (P10): refined from the hold and from (P14).
             GuidanceMode::StationKeeping if receding => {
-                self.receding_command(input, &[&hold, &p14])
+                self.receding_command(input, &[&hold, &p14], scratch)
             }
             GuidanceMode::StationKeeping => hold(input),
             GuidanceMode::MinimumDrift => minimum_drift(input),
         }
-    }
-
-    fn radius_m(&self) -> f64 {
-        self.radius_m
     }
 }
 

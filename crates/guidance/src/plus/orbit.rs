@@ -139,6 +139,29 @@ struct PhasePoint {
     inv_rel_speed: f64,
 }
 
+/// A [`PhasePoint`] and the heading of its air velocity, computed when first needed.
+#[derive(Clone, Copy)]
+struct Phase {
+    point: PhasePoint,
+    heading: Option<f64>,
+}
+
+impl Phase {
+    fn new(point: PhasePoint) -> Self {
+        Self {
+            point,
+            heading: None,
+        }
+    }
+
+    /// `angle_of(air_vel)` (rad).
+    fn heading(&mut self) -> f64 {
+        *self
+            .heading
+            .get_or_insert_with(|| angle_of(self.point.air_vel))
+    }
+}
+
 /// The sampled relative orbit of one schedule (drift `d`, nominal relative speed `s0`):
 /// what [`orbit_turn_ratio`] evaluates ([`Self::exact_ratio`]), and a cheap lower bound of
 /// it ([`Self::downwind_ratio`]).
@@ -234,27 +257,39 @@ impl<'a> OrbitSamples<'a> {
     /// shows cannot raise the maximum so far are skipped (downwind, phase 0, where the
     /// heading rate usually peaks, comes first): the result is the same, bit for bit.
     fn exact_ratio(&self) -> f64 {
-        let mut pts = [PhasePoint::default(); PHASES];
-        for (j, p) in pts.iter_mut().enumerate() {
-            let Some(point) = self.point(j) else {
-                return f64::INFINITY;
-            };
-            *p = point;
-        }
-        let mut headings = [None; PHASES];
-        let mut heading = |j: usize| *headings[j].get_or_insert_with(|| angle_of(pts[j].air_vel));
+        // Phases in a window of three (previous, current, next), each computed once; the
+        // first and last are kept for the wrap-around. A phase that cannot be flown gives
+        // `+inf` whenever it is met, as a non-finite ratio does: the same result as
+        // computing every phase first, with 0.3 KB of stack instead of 13 KB.
+        let (Some(last), Some(first)) = (self.point(PHASES - 1), self.point(0)) else {
+            return f64::INFINITY;
+        };
+        let Some(second) = self.point(1) else {
+            return f64::INFINITY;
+        };
+        let (mut prev, mut cur, mut next) =
+            (Phase::new(last), Phase::new(first), Phase::new(second));
         let mut worst: f64 = 0.0;
         for j in 0..PHASES {
-            let (jp, jn) = ((j + PHASES - 1) % PHASES, (j + 1) % PHASES);
-            let (prev, cur, next) = (&pts[jp], &pts[j], &pts[jn]);
-            if self.ratio_at_most(prev, cur, next, worst) {
-                continue;
+            if !self.ratio_at_most(&prev.point, &cur.point, &next.point, worst) {
+                let (th_prev, th_next) = (prev.heading(), next.heading());
+                let ratio = self.ratio((th_prev, &prev.point), &cur.point, (th_next, &next.point));
+                if !ratio.is_finite() {
+                    return f64::INFINITY;
+                }
+                worst = worst.max(ratio);
             }
-            let ratio = self.ratio((heading(jp), prev), cur, (heading(jn), next));
-            if !ratio.is_finite() {
-                return f64::INFINITY;
+            if j + 1 < PHASES {
+                let after = match (j + 2) % PHASES {
+                    0 => first,
+                    k if k == PHASES - 1 => last,
+                    k => match self.point(k) {
+                        Some(point) => point,
+                        None => return f64::INFINITY,
+                    },
+                };
+                (prev, cur, next) = (cur, next, Phase::new(after));
             }
-            worst = worst.max(ratio);
         }
         worst
     }

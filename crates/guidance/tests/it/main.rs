@@ -8,3 +8,4 @@ mod infeasible;
 mod moving;
 mod plus;
 mod props;
+mod stack;
