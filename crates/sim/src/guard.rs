@@ -211,6 +211,25 @@ enum Backup {
     Escape(Escape),
 }
 
+/// The obstacles a sample checks against: every known one (rays, the reach test) and the
+/// known ones near enough to touch an escape's segments.
+#[derive(Debug, Clone, Copy)]
+struct Known<'a> {
+    all: &'a [Obstacle],
+    known: &'a [usize],
+    near: &'a [usize],
+}
+
+impl<'a> Known<'a> {
+    fn known(self) -> impl Iterator<Item = &'a Obstacle> {
+        self.known.iter().map(move |&i| &self.all[i])
+    }
+
+    fn near(self) -> impl Iterator<Item = &'a Obstacle> {
+        self.near.iter().map(move |&i| &self.all[i])
+    }
+}
+
 /// Why the guard had no verified escape at some sample.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Unguarded {
@@ -234,7 +253,12 @@ pub(crate) struct Guard {
     entry_steps: usize,
     reach_m: f64,
     backup: Backup,
+    /// Indices of the obstacles known so far (the set only grows).
     known: Vec<usize>,
+    /// Scratch: the known obstacles within reach of this sample's escapes.
+    near: Vec<usize>,
+    /// Scratch: the candidate escapes of a search.
+    candidates: Vec<(f64, Escape)>,
     started: bool,
     /// First sample without a verified escape: time (s) and why.
     pub(crate) unguarded: Option<(f64, Unguarded)>,
@@ -281,6 +305,8 @@ impl Guard {
             reach_m,
             backup: Backup::None,
             known: Vec::new(),
+            near: Vec::new(),
+            candidates: Vec::new(),
             started: false,
             unguarded: None,
             overrides: 0,
@@ -307,24 +333,66 @@ impl Guard {
         let known_now = obstacles.iter().filter(|o| o.is_known_at(t_s)).count();
         let appeared = known_now != self.known.len();
         if appeared {
-            self.known = (0..obstacles.len())
-                .filter(|&i| obstacles[i].is_known_at(t_s))
-                .collect();
+            self.known.clear();
+            self.known
+                .extend((0..obstacles.len()).filter(|&i| obstacles[i].is_known_at(t_s)));
         }
         if self.known.is_empty() {
             self.backup = Backup::Free;
             self.started = true;
             return (nominal, false);
         }
-        let known: Vec<&Obstacle> = self.known.iter().map(|&i| &obstacles[i]).collect();
+        // Every escape of this sample (from here or from one step on) stays within
+        // `reach_m + (V_max + W) dt` of the UAV: its segments need only the obstacles that
+        // come that close (rays are checked against every known obstacle).
+        let known_idx = std::mem::take(&mut self.known);
+        let mut near = std::mem::take(&mut self.near);
+        let mut candidates = std::mem::take(&mut self.candidates);
+        let range = self.reach_m
+            + (self.limits.speed_max_m_s + self.wind_vel.length()) * self.dt_s
+            + GUARD_CLEARANCE_M;
+        near.clear();
+        near.extend(known_idx.iter().copied().filter(|&i| {
+            let c = obstacles[i].bounding_circle();
+            let gap = state.pos.distance(c.center) - c.radius;
+            gap.is_nan() || gap <= range // NaN counts as near: checked, never skipped
+        }));
+        let out = self.filter_among(
+            Known {
+                all: obstacles,
+                known: &known_idx,
+                near: &near,
+            },
+            t_s,
+            state,
+            nominal,
+            appeared,
+            &mut candidates,
+        );
+        self.known = known_idx;
+        self.near = near;
+        self.candidates = candidates;
+        out
+    }
+
+    /// [`Guard::filter`] once the known and near obstacles are listed.
+    fn filter_among(
+        &mut self,
+        known: Known<'_>,
+        t_s: f64,
+        state: UavState,
+        nominal: GuidanceCommand,
+        appeared: bool,
+        candidates: &mut Vec<(f64, Escape)>,
+    ) -> (GuidanceCommand, bool) {
         if appeared || !self.started {
             let still = match self.backup {
-                Backup::Free => self.is_free(state.pos, &known),
-                Backup::Escape(e) => self.verify(e, state, &known),
+                Backup::Free => self.is_free(state.pos, known),
+                Backup::Escape(e) => self.verify(e, state, known),
                 Backup::None => false,
             };
             if !still {
-                self.backup = self.search(state, &known, true);
+                self.backup = self.search(state, known, true, candidates);
                 if self.backup == Backup::None {
                     let why = if !self.started {
                         Unguarded::Start
@@ -339,8 +407,8 @@ impl Guard {
         // The nominal command, if it keeps an escape.
         let mut next = state;
         next.step(&nominal, &self.limits, self.wind_vel, self.dt_s);
-        if segment_clearance(state.pos, next.pos, &known, GUARD_CLEARANCE_M) >= GUARD_CLEARANCE_M {
-            let backup = self.search(next, &known, true);
+        if segment_clearance(state.pos, next.pos, known, GUARD_CLEARANCE_M) >= GUARD_CLEARANCE_M {
+            let backup = self.search(next, known, true, candidates);
             if backup != Backup::None {
                 self.backup = backup;
                 return (nominal, false);
@@ -348,17 +416,14 @@ impl Guard {
         }
         let escape = match self.backup {
             Backup::Escape(e) => Some(e),
-            Backup::Free => match self.search(state, &known, false) {
+            Backup::Free => match self.search(state, known, false, candidates) {
                 Backup::Escape(e) => Some(e),
                 _ => None,
             },
             Backup::None => None,
         };
-        let best = || {
-            // No verified escape (flagged): the least bad one.
-            self.best_effort(state, &known)
-        };
-        let Some(mut e) = escape.or_else(best) else {
+        // No verified escape (flagged): the least bad one.
+        let Some(mut e) = escape.or_else(|| self.best_effort(state, known, candidates)) else {
             return (nominal, false);
         };
         if escape.is_none() {
@@ -414,9 +479,9 @@ impl Guard {
 
     /// Whether every known obstacle is farther from `pos` than the reach of any loop escape
     /// (never without a loop: a ray reaches arbitrarily far).
-    fn is_free(&self, pos: DVec2, known: &[&Obstacle]) -> bool {
+    fn is_free(&self, pos: DVec2, known: Known<'_>) -> bool {
         !self.loops.is_empty()
-            && known.iter().all(|o| {
+            && known.known().all(|o| {
                 let c = o.bounding_circle();
                 pos.distance(c.center) - c.radius > self.reach_m + GUARD_CLEARANCE_M
             })
@@ -424,12 +489,20 @@ impl Guard {
 
     /// A verified escape from `state`, or [`Backup::Free`] when everything is out of reach
     /// and `allow_free`.
-    fn search(&self, state: UavState, known: &[&Obstacle], allow_free: bool) -> Backup {
+    fn search(
+        &self,
+        state: UavState,
+        known: Known<'_>,
+        allow_free: bool,
+        candidates: &mut Vec<(f64, Escape)>,
+    ) -> Backup {
         if allow_free && self.is_free(state.pos, known) {
             return Backup::Free;
         }
-        self.candidates(state)
-            .into_iter()
+        self.candidates(state, candidates);
+        candidates
+            .iter()
+            .map(|&(_, e)| e)
             .find(|&e| self.verify(e, state, known))
             .map_or(Backup::None, Backup::Escape)
     }
@@ -437,8 +510,8 @@ impl Guard {
     /// Every escape from `state`: each loop at each phase, each ray heading a whole number
     /// of turn steps to either side (up to a half turn), smallest turn first (loops before
     /// rays on ties).
-    fn candidates(&self, state: UavState) -> Vec<Escape> {
-        let mut candidates: Vec<(f64, Escape)> = Vec::new();
+    fn candidates(&self, state: UavState, candidates: &mut Vec<(f64, Escape)>) {
+        candidates.clear();
         for (l, lp) in self.loops.iter().enumerate() {
             for (p, &h) in lp.headings_rad.iter().enumerate() {
                 let turn = wrap_angle(h - state.heading_rad).abs();
@@ -477,12 +550,11 @@ impl Guard {
             }
         }
         candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
-        candidates.into_iter().map(|(_, e)| e).collect()
     }
 
     /// Whether escape `e` flown from `state` keeps [`GUARD_CLEARANCE_M`] from every known
     /// obstacle forever.
-    fn verify(&self, e: Escape, state: UavState, known: &[&Obstacle]) -> bool {
+    fn verify(&self, e: Escape, state: UavState, known: Known<'_>) -> bool {
         self.clearance(e, state, known, GUARD_CLEARANCE_M, GUARD_CLEARANCE_M) >= GUARD_CLEARANCE_M
     }
 
@@ -496,7 +568,7 @@ impl Guard {
         &self,
         mut e: Escape,
         state: UavState,
-        known: &[&Obstacle],
+        known: Known<'_>,
         floor: f64,
         exact_below: f64,
     ) -> f64 {
@@ -547,9 +619,15 @@ impl Guard {
 
     /// Without a verified escape: the candidate from `state` whose smallest clearance is the
     /// largest (the least bad way on), `None` only without any candidate.
-    fn best_effort(&self, state: UavState, known: &[&Obstacle]) -> Option<Escape> {
+    fn best_effort(
+        &self,
+        state: UavState,
+        known: Known<'_>,
+        candidates: &mut Vec<(f64, Escape)>,
+    ) -> Option<Escape> {
+        self.candidates(state, candidates);
         let mut best: Option<(f64, Escape)> = None;
-        for e in self.candidates(state) {
+        for &(_, e) in candidates.iter() {
             let floor = best.map_or(f64::NEG_INFINITY, |(c, _)| c);
             let c = self.clearance(e, state, known, floor, f64::INFINITY);
             if best.is_none_or(|(b, _)| c > b) {
@@ -563,9 +641,9 @@ impl Guard {
 /// The smallest signed clearance (m) of the segment `a`-`b` from the known obstacles: from
 /// the real shapes where their bounding circles come closer than `exact_below`, else the
 /// bounding circles' clearance (a lower bound, `>= exact_below`).
-fn segment_clearance(a: DVec2, b: DVec2, known: &[&Obstacle], exact_below: f64) -> f64 {
+fn segment_clearance(a: DVec2, b: DVec2, known: Known<'_>, exact_below: f64) -> f64 {
     let mut worst = f64::INFINITY;
-    for o in known {
+    for o in known.near() {
         let c = o.bounding_circle();
         let bound = segment_point_distance(a, b, c.center) - c.radius;
         if bound >= worst {
@@ -582,9 +660,9 @@ fn segment_clearance(a: DVec2, b: DVec2, known: &[&Obstacle], exact_below: f64) 
 
 /// The smallest clearance (m) of the ray from `from` along `dir` from the known obstacles'
 /// bounding circles (conservative for other shapes; a zero `dir` is the point `from`).
-fn ray_clearance(from: DVec2, dir: DVec2, known: &[&Obstacle]) -> f64 {
+fn ray_clearance(from: DVec2, dir: DVec2, known: Known<'_>) -> f64 {
     known
-        .iter()
+        .known()
         .map(|o| {
             let c = o.bounding_circle();
             let len2 = dir.length_squared();
