@@ -14,7 +14,10 @@
 //! `libm` (results may then differ from `std`'s in the last bits); `Box<dyn GuidanceLaw>`
 //! and the English run summary ([`plus::ModeTally::sentence`]) need `std`. No law
 //! allocates on its command path (`tests/alloc.rs` flies each for 10^4 samples under a
-//! counting allocator).
+//! counting allocator). Stack per command (measured, `tests/it/stack.rs`): at most 2 KB
+//! for every law, with [`TlvfgPlus::command_with`] taking the receding horizon's 31 KB
+//! working memory from the caller (through [`GuidanceLaw::command`] it is on the stack).
+//! Frames, units and what an autopilot must convert: `docs/flight-integration.md`.
 //!
 //! # Catalogue
 //! | Item | What | Paper |

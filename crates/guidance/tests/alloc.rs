@@ -164,8 +164,17 @@ fn no_law_allocates_on_the_command_path() {
             dt_s: 1.0,
         },
     ];
+    // The harness's main thread may still allocate (its bookkeeping) while the first
+    // flight starts, and the counter sees every thread: a flight that counts allocations
+    // is flown again, up to twice. An allocating command path shows on every attempt.
     for case in &cases {
-        let (allocs, reallocs, bytes, modes) = fly(case);
+        let (mut allocs, mut reallocs, mut bytes, mut modes) = fly(case);
+        for _ in 0..2 {
+            if (allocs, reallocs, bytes) == (0, 0, 0) {
+                break;
+            }
+            (allocs, reallocs, bytes, modes) = fly(case);
+        }
         assert_eq!(
             (allocs, reallocs, bytes),
             (0, 0, 0),

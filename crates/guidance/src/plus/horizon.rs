@@ -196,8 +196,8 @@ const MAX_VARS: usize = 2 * MAX_HORIZON;
 /// Entries of the lower triangle of the normal matrix of the longest plan.
 const MAX_TRI: usize = MAX_VARS * (MAX_VARS + 1) / 2;
 
-/// The working memory of [`refine_with`] (about 13 KB: the Cholesky factor of the normal
-/// matrix of the longest plan, 1176 `f64`, is most of it), so that a caller with a small
+/// The working memory of [`refine_with`] (about 31 KB: the Jacobian of the longest plan,
+/// its normal matrix and the Cholesky factor, 1152 and 1176 `f64` each, are most of it), so that a caller with a small
 /// stack (a flight-controller task) can keep it elsewhere and reuse it from command to
 /// command. [`refine`] makes one on its own stack. Its content between calls does not
 /// matter: every entry is written before it is read, so results are the same whatever
@@ -206,7 +206,7 @@ const MAX_TRI: usize = MAX_VARS * (MAX_VARS + 1) / 2;
 /// ```
 /// use standoff_guidance::plus::horizon::HorizonScratch;
 /// let scratch = Box::new(HorizonScratch::new()); // once, at start-up
-/// assert!(size_of::<HorizonScratch>() < 14 * 1024);
+/// assert!(size_of::<HorizonScratch>() < 32 * 1024);
 /// # drop(scratch);
 /// ```
 #[derive(Clone)]
@@ -214,9 +214,10 @@ pub struct HorizonScratch {
     start: [f64; MAX_VARS],
     tie: [f64; MAX_VARS],
     lin: Linearisation,
-    row: [f64; MAX_VARS],
+    jac: [[f64; MAX_VARS]; MAX_HORIZON],
     grad: [f64; MAX_VARS],
     free: [usize; MAX_VARS],
+    gauss: [f64; MAX_TRI],
     normal: [f64; MAX_TRI],
     step: [f64; MAX_VARS],
     trial: [Move; MAX_HORIZON],
@@ -237,9 +238,10 @@ impl HorizonScratch {
                 radial: [DVec2::ZERO; MAX_HORIZON],
                 headings: [DVec2::ZERO; MAX_HORIZON],
             },
-            row: [0.0; MAX_VARS],
+            jac: [[0.0; MAX_VARS]; MAX_HORIZON],
             grad: [0.0; MAX_VARS],
             free: [0; MAX_VARS],
+            gauss: [0.0; MAX_TRI],
             normal: [0.0; MAX_TRI],
             step: [0.0; MAX_VARS],
             trial: [ZERO; MAX_HORIZON],
@@ -262,11 +264,8 @@ impl core::fmt::Debug for HorizonScratch {
 /// [`refine`] with the working memory `scratch` (reused, never allocated): the same
 /// result, bit for bit, with a few hundred bytes of stack.
 ///
-/// The Jacobian is never stored: its rows are rebuilt from the linearisation's radials
-/// and headings and summed into the gradient and the normal matrix in row order, which is
-/// the order (and so the rounding) of the sums over the rows of a stored Jacobian. The
-/// normal matrix (lower triangle, row by row) is rebuilt for each damping try and factored
-/// in place.
+/// The normal matrix (lower triangle, row by row) is built once per iteration, and copied,
+/// damped and factored for each damping try.
 ///
 /// ```
 /// use glam::DVec2;
@@ -292,9 +291,10 @@ pub fn refine_with(model: &HorizonModel, moves: &mut [Move], scratch: &mut Horiz
         start,
         tie,
         lin,
-        row,
+        jac,
         grad,
         free,
+        gauss,
         normal,
         step,
         trial,
@@ -324,23 +324,19 @@ pub fn refine_with(model: &HorizonModel, moves: &mut [Move], scratch: &mut Horiz
     let mut lambda = 1e-3;
     for _ in 0..MAX_ITERATIONS {
         lin.update(model, moves);
-        // Gradient J^T r (+ the tie), summed over the rows in order (as `Iterator::sum`
-        // does, from -0.0).
-        let grad = &mut grad[..n];
-        grad.fill(-0.0);
-        for j in 0..h {
+        for (j, row) in jac[..h].iter_mut().enumerate() {
             lin.jacobian_row(moves, j, dt, &mut row[..n]);
-            for (g, &x) in grad.iter_mut().zip(&row[..n]) {
-                *g += x * lin.res[j];
-            }
         }
+        let (jac, res) = (&jac[..h], &lin.res[..h]);
+        let grad = &mut grad[..n];
         for (c, g) in grad.iter_mut().enumerate() {
             let value = if c < h {
                 moves[c].turn_rad
             } else {
                 moves[c - h].speed_m_s
             };
-            *g += tie[c] * (value - start[c]);
+            *g = jac.iter().zip(res).map(|(row, r)| row[c] * r).sum::<f64>()
+                + tie[c] * (value - start[c]);
         }
         // Free set: drop variables held at a limit by a gradient pointing outward.
         let mut nf = 0;
@@ -356,25 +352,24 @@ pub fn refine_with(model: &HorizonModel, moves: &mut [Move], scratch: &mut Horiz
             break;
         }
         let free = &free[..nf];
+        // J^T J + tie over the free variables (lower triangle), damped below per try.
+        let tri = nf * (nf + 1) / 2;
+        let gauss = &mut gauss[..tri];
+        let mut k = 0;
+        for (a, &ca) in free.iter().enumerate() {
+            for &cb in &free[..=a] {
+                gauss[k] = jac.iter().map(|row| row[ca] * row[cb]).sum();
+                k += 1;
+            }
+            gauss[k - 1] += tie[ca];
+        }
         let mut improved = false;
         for _ in 0..MAX_DAMPING_TRIES {
-            // J^T J + tie over the free variables (lower triangle), damped.
-            let normal = &mut normal[..nf * (nf + 1) / 2];
-            normal.fill(-0.0);
-            for j in 0..h {
-                lin.jacobian_row(moves, j, dt, &mut row[..n]);
-                let mut k = 0;
-                for (a, &ca) in free.iter().enumerate() {
-                    for &cb in &free[..=a] {
-                        normal[k] += row[ca] * row[cb];
-                        k += 1;
-                    }
-                }
-            }
+            let normal = &mut normal[..tri];
+            normal.copy_from_slice(gauss);
             for (a, &ca) in free.iter().enumerate() {
                 let d = tri_index(a, a);
-                let gauss = normal[d] + tie[ca];
-                normal[d] = gauss + (lambda * gauss + 1e-12);
+                normal[d] = gauss[d] + (lambda * gauss[d] + 1e-12);
                 step[a] = -grad[ca];
             }
             if !cholesky_solve(normal, &mut step[..nf]) {

@@ -424,7 +424,7 @@ impl GuidanceLaw for TlvfgPlus {
     }
 
     /// Plans ([`TlvfgPlus::plan`]) and flies the mode chosen. Always finite. The receding
-    /// horizon's working memory (13 KB) is then on the stack; [`TlvfgPlus::command_with`]
+    /// horizon's working memory (31 KB) is then on the stack; [`TlvfgPlus::command_with`]
     /// takes it from the caller.
     fn command(&self, input: &GuidanceInput) -> GuidanceCommand {
         self.command_in(input, None)

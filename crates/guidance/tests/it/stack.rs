@@ -1,12 +1,12 @@
 //! Stack per command: each law's `command` needs at most [`BUDGET`] bytes of stack,
 //! measured, on its heaviest path; for `tlvfg-plus` the orbit plan and the receding
-//! horizon with its longest plan, 24 samples, which needs the budget only with its 13 KB
+//! horizon with its longest plan, 24 samples, which needs the budget only with its 31 KB
 //! working memory off the stack (`TlvfgPlus::command_with`; on the stack, through
 //! `GuidanceLaw::command`, at most [`SCRATCH_ON_STACK`]).
 //!
 //! Method (no `unsafe`, which the workspace forbids): a child process (this test binary,
 //! re-run on [`probe`]) runs one command on a 256 KB thread after descending `depth`
-//! frames of a recursion with a 256-byte local each, and prints how many bytes the
+//! frames of a recursion with a 64-byte local each, and prints how many bytes the
 //! recursion took (the distance between the locals' addresses at the top and the bottom).
 //! Too deep a descent overflows the stack and kills the child. Bisecting on `depth` gives
 //! the most recursion that still leaves room for the command; the same for a command-free
@@ -29,7 +29,7 @@ use standoff_guidance::{
 const BUDGET: usize = 8 * 1024;
 
 /// The stack of the receding horizon with its working memory on the stack (bytes).
-const SCRATCH_ON_STACK: usize = 16 * 1024;
+const SCRATCH_ON_STACK: usize = 36 * 1024;
 
 /// The variable naming the probe a child runs: `CASE DEPTH`.
 const PROBE_ENV: &str = "STANDOFF_STACK_PROBE";
@@ -278,7 +278,7 @@ fn every_command_fits_in_8_kb_of_stack() {
         "plus-receding-hold+scratch",
         "plus-receding-orbit-dt1+scratch",
     ];
-    // Within SCRATCH_ON_STACK: the receding horizon with its 13 KB working memory on the
+    // Within SCRATCH_ON_STACK: the receding horizon with its 31 KB working memory on the
     // stack (`GuidanceLaw::command` of tlvfg-plus where it plans, `refine`), whatever the
     // plan's length (dt 1 s: 12 samples, 0.8 s: 15, 0.25 s: 24).
     let on_stack = [
