@@ -5,7 +5,8 @@
 //! spread around the target (every branch); `field/<law>` is the vector field alone.
 //! `plus/<case>` is one `tlvfg-plus` command averaged over the 150 states of its steady
 //! pattern ([`plus_inputs`]): the fig13 5 m/s target with the receding-horizon plan (P15)
-//! and with the (P14) start alone, and a hold in 13 m/s wind.
+//! and with the (P14) start alone, and a hold in 13 m/s wind; `*_with_scratch` the same
+//! through `TlvfgPlus::command_with` (the horizon's working memory reused).
 
 // criterion_group!/criterion_main! generate undocumented items.
 #![allow(missing_docs)]
@@ -15,6 +16,7 @@ use std::hint::black_box;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec2;
 use standoff_benches::{LAWS, fixed_guidance_input, guidance_inputs, law, plus_inputs};
+use standoff_guidance::plus::horizon::HorizonScratch;
 use standoff_guidance::{GuidanceLaw, InfeasibleOrbit, OrbitDirection, TlvfgPlus};
 
 fn bench_guidance(c: &mut Criterion) {
@@ -69,6 +71,24 @@ fn bench_guidance(c: &mut Criterion) {
                 let mut sum = 0.0;
                 for (input, _) in black_box(inputs) {
                     sum += law.command(input).heading_rad;
+                }
+                sum
+            })
+        });
+    }
+    // The receding horizon with its working memory from the caller (flight code's way,
+    // 2 KB of stack): the same commands.
+    for (name, inputs) in [
+        ("receding_orbit_with_scratch", &orbit),
+        ("receding_hold_with_scratch", &hold),
+    ] {
+        let mut scratch = Box::new(HorizonScratch::new());
+        group.throughput(Throughput::Elements(inputs.len() as u64));
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                let mut sum = 0.0;
+                for (input, _) in black_box(inputs) {
+                    sum += plus.command_with(input, &mut scratch).heading_rad;
                 }
                 sum
             })
