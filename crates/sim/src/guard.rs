@@ -60,6 +60,13 @@ pub const GUARD_CLEARANCE_M: f64 = 1.0;
 /// tiny against the sample period) the guard has no loop.
 const MAX_LOOP_STEPS: usize = 4096;
 
+/// At most this many entry phases per loop are tried (evenly spaced from the nearest one),
+/// and at most this many ray headings per side: a short sample period makes loops of hundreds
+/// of steps, and trying every phase of each would cost their square.
+const MAX_PHASES_PER_LOOP: usize = 32;
+/// See [`MAX_PHASES_PER_LOOP`].
+const MAX_RAYS_PER_SIDE: usize = 16;
+
 /// A heading counts as reached within this (rad).
 const REACHED_RAD: f64 = 1e-9;
 
@@ -507,16 +514,24 @@ impl Guard {
             .map_or(Backup::None, Backup::Escape)
     }
 
-    /// Every escape from `state`: each loop at each phase, each ray heading a whole number
-    /// of turn steps to either side (up to a half turn), smallest turn first (loops before
-    /// rays on ties).
+    /// Every escape from `state`, into `candidates`: each loop at its phase nearest to the
+    /// heading and at up to [`MAX_PHASES_PER_LOOP`] phases in all, each ray heading a whole
+    /// number of turn steps to either side (up to a half turn, at most
+    /// [`MAX_RAYS_PER_SIDE`]), smallest turn first (loops before rays on ties).
     fn candidates(&self, state: UavState, candidates: &mut Vec<(f64, Escape)>) {
         candidates.clear();
         for (l, lp) in self.loops.iter().enumerate() {
-            for (p, &h) in lp.headings_rad.iter().enumerate() {
-                let turn = wrap_angle(h - state.heading_rad).abs();
+            let turn = |p: usize| wrap_angle(lp.headings_rad[p] - state.heading_rad).abs();
+            let period = lp.headings_rad.len();
+            // The phase nearest to the heading (entered in one step: the start condition of
+            // docs/obstacles.md), then every `stride`-th phase after it.
+            let nearest = (0..period)
+                .min_by(|&a, &b| turn(a).total_cmp(&turn(b)))
+                .unwrap_or(0);
+            let stride = period.div_ceil(MAX_PHASES_PER_LOOP).max(1);
+            for p in (0..period).step_by(stride).map(|j| (nearest + j) % period) {
                 candidates.push((
-                    turn,
+                    turn(p),
                     Escape {
                         terminal: Terminal::Loop(l),
                         cursor: p,
@@ -530,7 +545,8 @@ impl Guard {
                 continue;
             }
             let n = ((PI / step).ceil() as usize).min(MAX_LOOP_STEPS);
-            for j in 0..=n {
+            let stride = n.div_ceil(MAX_RAYS_PER_SIDE).max(1);
+            for j in (0..=n).step_by(stride) {
                 let turn = (j as f64 * step).min(PI);
                 for side in [1.0, -1.0] {
                     if j == 0 && side < 0.0 {
