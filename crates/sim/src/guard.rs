@@ -86,8 +86,9 @@ pub(crate) struct HoldLoop {
 }
 
 impl HoldLoop {
-    /// The holding loop flown at `speed_m_s` with at most `max_turn_rad` of heading change
-    /// per step of `dt_s`, in the steady `wind_vel`, counter-clockwise (`ccw`) or clockwise.
+    /// The holding loop (G1) flown at `speed_m_s` with at most `max_turn_rad` of heading
+    /// change per step of `dt_s`, in the steady `wind_vel`, counter-clockwise (`ccw`) or
+    /// clockwise.
     ///
     /// Relative to the upwind heading `psi_u`, one period is: `m` steps at `-beta`, `k - 1`
     /// steps turning through upwind to `+beta`, `m` steps at `+beta`, `K - 1` steps turning
@@ -320,8 +321,8 @@ impl Guard {
         }
     }
 
-    /// Distance (m) beyond which no obstacle can touch any escape from the UAV's position:
-    /// an obstacle appearing at least this far away never leaves the UAV without one.
+    /// Distance (m) beyond which no obstacle can touch any escape from the UAV's position
+    /// (G3): an obstacle appearing at least this far away never leaves the UAV without one.
     pub(crate) fn reach_m(&self) -> f64 {
         self.reach_m
     }
@@ -821,7 +822,7 @@ mod tests {
 mod start_condition {
     use super::*;
 
-    /// The start condition of `docs/obstacles.md`, derived: from any heading, the loop phase
+    /// The start condition (G2) of `docs/obstacles.md`, derived: from any heading, the loop phase
     /// nearest to it is one step away (the loop's headings go round in steps within the turn
     /// limit), so the escape "enter the loop there and hold it" keeps within
     /// `(V + W) dt + D` (D the loop's diameter) of the start. That is at most two safety
