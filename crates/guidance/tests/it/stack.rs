@@ -116,6 +116,16 @@ fn law_case(name: &str) -> Option<(Box<dyn GuidanceLaw + Send>, GuidanceInput)> 
     let plus = TlvfgPlus::new(30.0, ccw);
     // Near the circle, so the receding horizon plans; dt 0.25 s gives its longest plan.
     let near = DVec2::new(33.0, 4.0);
+    // 31 m upwind-side of the target in a 13 m/s wind: the receding-horizon hold.
+    let hold = |dt_s| {
+        input(
+            DVec2::new(-31.0, 3.0),
+            180.0,
+            calm,
+            DVec2::new(13.0, 0.0),
+            dt_s,
+        )
+    };
     Some(match name {
         "baseline" => (
             Box::new(Lvfg::new(30.0, ccw)),
@@ -139,27 +149,9 @@ fn law_case(name: &str) -> Option<(Box<dyn GuidanceLaw + Send>, GuidanceInput)> 
         ),
         "plus-nominal" => (Box::new(plus), input(near, 90.0, calm, calm, 0.25)),
         "plus-receding-orbit" => (Box::new(plus), input(near, 90.0, target, calm, 0.25)),
-        "plus-receding-hold" => (
-            Box::new(plus),
-            input(
-                DVec2::new(-31.0, 3.0),
-                180.0,
-                calm,
-                DVec2::new(13.0, 0.0),
-                0.25,
-            ),
-        ),
+        "plus-receding-hold" => (Box::new(plus), hold(0.25)),
         "plus-receding-orbit-dt1" => (Box::new(plus), input(near, 90.0, target, calm, 1.0)),
-        "plus-receding-hold-dt1" => (
-            Box::new(plus),
-            input(
-                DVec2::new(-31.0, 3.0),
-                180.0,
-                calm,
-                DVec2::new(13.0, 0.0),
-                1.0,
-            ),
-        ),
+        "plus-receding-hold-dt1" => (Box::new(plus), hold(1.0)),
         "plus-receding-orbit-dt0.8" => (Box::new(plus), input(near, 90.0, target, calm, 0.8)),
         "plus-turn-limited" => (
             Box::new(plus.with_infeasible_orbit(InfeasibleOrbit::TurnLimited)),
