@@ -1,0 +1,93 @@
+"""Types of the native module standoff._standoff (the package's API is in standoff)."""
+
+from typing import Any, Callable, List, Optional, Sequence, Tuple
+
+LAWS: List[str]
+MODES: List[str]
+
+class ScenarioError(ValueError):
+    """A scenario that cannot be loaded: one line per problem, `<file>: <key>: <what>`."""
+
+    problems: List[dict]
+
+class Scenario:
+    """A validated scenario (from standoff.load_scenario)."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def path(self) -> str: ...
+    @property
+    def toml(self) -> str: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def dt_s(self) -> float: ...
+    @property
+    def steps(self) -> int: ...
+    @property
+    def duration_s(self) -> float: ...
+    @property
+    def uav_names(self) -> List[str]: ...
+    @property
+    def laws(self) -> List[str]: ...
+    @property
+    def wind_m_s(self) -> Tuple[float, float]: ...
+    @property
+    def warnings(self) -> List[str]: ...
+    def with_seed(self, seed: int) -> "Scenario": ...
+
+class RunResult:
+    def summary_json(self) -> str: ...
+    def trajectory_csv(self) -> str: ...
+    def columns(self) -> List[Tuple[str, str, Any]]: ...
+    def standoff_radii_m(self) -> List[float]: ...
+    def roads_m(self) -> List[Tuple[float, float, float, float]]: ...
+    def write(self, out_dir: str) -> List[str]: ...
+
+class SweepResult:
+    def runs_csv(self) -> str: ...
+    def stats_csv(self) -> Optional[str]: ...
+    def manifest_json(self) -> str: ...
+    def write(self, out_dir: str) -> List[str]: ...
+
+def load_scenario(source: Any, base_dir: Optional[str] = None) -> Scenario: ...
+def run(scenario: Any, seed: Optional[int] = None, base_dir: Optional[str] = None) -> RunResult: ...
+def sweep(
+    scenario: Any,
+    grid: Optional[dict] = None,
+    threads: Optional[int] = None,
+    progress: Optional[Callable[[int, int], None]] = None,
+    base_dir: Optional[str] = None,
+) -> SweepResult: ...
+def command(
+    law: str,
+    n: int,
+    rel_x: Any,
+    rel_y: Any,
+    heading_rad: Any,
+    speed_m_s: Any,
+    target_vx: Any,
+    target_vy: Any,
+    wind_x: Any,
+    wind_y: Any,
+    dt_s: float,
+    radius_m: float,
+    direction: str,
+    turn_rate_max_rad_s: float,
+    speed_min_m_s: float,
+    speed_max_m_s: float,
+    min_turn_radius_m: Optional[float],
+    infeasible_orbit: str,
+    nominal_speed_m_s: float,
+    out_heading_rad: Any,
+    out_speed_m_s: Any,
+    out_feasible: Any,
+    out_mode: Any,
+) -> None: ...
+def field(
+    law: str, n: int, rel_x: Any, rel_y: Any, radius_m: float, direction: str, out_x: Any, out_y: Any
+) -> None: ...
+def coverage_probability(
+    n: int, fov_radius_m: Any, uncertainty_radius_m: Any, distance_m: Any, out: Any
+) -> None: ...
