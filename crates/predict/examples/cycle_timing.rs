@@ -1,8 +1,10 @@
 //! Wall-clock timing of the planning cycle and its parts: the minimum over repeated runs,
 //! which is robust when the machine is shared (criterion's means are not).
 //!
-//! Run: `cargo run --release -p standoff-predict --example cycle_timing [-- REPEATS]`
-//! (default 50 repeats). Scenarios: see `benches/common/mod.rs`.
+//! Run: `cargo run --release -p standoff-predict --example cycle_timing [-- REPEATS
+//! [--cycle-only]]` (default 50 repeats). Scenarios: see `benches/common/mod.rs`. With
+//! `--cycle-only` it prints only `scenario full_cycle_ms` per line (what
+//! `scripts/numpy-cycle/run.py` reads).
 //!
 //! Each run starts from a fresh clone of the scenario (not timed) and times the phases of
 //! one cycle in sequence, so each phase sees the state the previous one left (the plan
@@ -19,7 +21,7 @@ use std::time::Instant;
 
 use standoff_predict::{CoverageIndex, Planner, ScoringIndex, SegmentCoverageIndex};
 
-use common::{Cycle, FOV_M, M, run_brute, scenarios};
+use common::{Cycle, FOV_M, M, run_brute, run_indexed, scenarios};
 
 /// Minimum wall time (ms) of `f` applied to fresh clones of `base`.
 fn min_ms(base: &Cycle, repeats: usize, mut f: impl FnMut(&mut Cycle)) -> f64 {
@@ -46,6 +48,16 @@ fn main() {
         .nth(1)
         .and_then(|a| a.parse().ok())
         .unwrap_or(50);
+    if std::env::args().any(|a| a == "--cycle-only") {
+        for (name, base) in scenarios() {
+            let mut planner = Planner::new();
+            let ms = min_ms(&base, repeats, |c| {
+                black_box(run_indexed(c, &mut planner));
+            });
+            println!("{name} {ms:.4}");
+        }
+        return;
+    }
     println!(
         "| scenario | full cycle | predict | update | resample if needed | estimate | plan (sample + index + score + pick) | index, its build | forced resample: fresh, again | brute-force cycle |"
     );

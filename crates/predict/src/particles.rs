@@ -8,7 +8,7 @@ use glam::DVec2;
 use rand::Rng;
 use rand_distr::StandardNormal;
 use rand_pcg::Pcg64;
-use standoff_targets::{RoadMotion, RoadNetwork, RoadPosition};
+use standoff_targets::{RoadMotion, RoadNetwork, RoadPosition, standard_normal};
 
 use crate::motion::FreeSpaceMotion;
 
@@ -302,27 +302,47 @@ impl Particles for RoadParticles {
     }
 
     fn predict(&mut self, pos: &mut [DVec2], dt_s: f64, rng: &mut Pcg64) {
-        let (network, motion) = (&self.network, &self.motion);
+        // One pass over the columns (lanes, base speeds, speeds, positions); per particle
+        // a speed draw, the drive (inlined while it stays on its lane) and the point.
+        //
+        // The speed is `RoadMotion::sample_step_speed` (the same draw and the same value)
+        // with its clamp as two comparisons: the motion was validated (finite limits, min <=
+        // max, a finite non-negative noise) and every base speed was drawn within the limits,
+        // so the sum is a number and the NaN-proof `max`/`min` chain is not needed.
+        let (network, motion) = (&*self.network, &self.motion);
+        let (lo, hi) = (motion.speed_min_m_s, motion.speed_max_m_s);
+        let noise_std = motion.speed_noise_std_m_s;
         let inv_dt = 1.0 / dt_s;
-        let particles = pos
-            .iter_mut()
-            .zip(&mut self.lanes)
-            .zip(&self.base_speed)
-            .zip(&mut self.speed);
-        for (((p, lane), &base_speed), speed) in particles {
-            let s = motion.sample_step_speed(base_speed, rng);
-            let driven = network.advance(lane, s * dt_s, motion.u_turn_probability, rng);
-            *speed = driven * inv_dt;
-            *p = network.point(lane);
+        let n = pos.len();
+        let lanes = &mut self.lanes[..n];
+        let base_speed = &self.base_speed[..n];
+        let speed = &mut self.speed[..n];
+        for i in 0..n {
+            let noise = if noise_std > 0.0 {
+                noise_std * standard_normal(rng)
+            } else {
+                0.0
+            };
+            let v = base_speed[i] + noise;
+            let s = if v < lo {
+                lo
+            } else if v > hi {
+                hi
+            } else {
+                v
+            };
+            let (driven, p) =
+                network.advance_point(&mut lanes[i], s * dt_s, motion.u_turn_probability, rng);
+            speed[i] = driven * inv_dt;
+            pos[i] = p;
         }
     }
 
     fn predict_mean(&mut self, pos: &mut [DVec2], dt_s: f64, rng: &mut Pcg64) {
-        let network = &self.network;
+        let network = &*self.network;
         let particles = pos.iter_mut().zip(&mut self.lanes).zip(&self.base_speed);
         for ((p, lane), &base_speed) in particles {
-            network.advance(lane, base_speed * dt_s, 0.0, rng);
-            *p = network.point(lane);
+            *p = network.advance_point(lane, base_speed * dt_s, 0.0, rng).1;
         }
     }
 

@@ -1,13 +1,16 @@
 //! Benchmarks of road-network operations on the OpenStreetMap extract of Kouvola
 //! (Data (c) OpenStreetMap contributors, ODbL 1.0): loading, closest point, and one step of
-//! 1000 road particles.
+//! 1000 road particles; and loading generated GeoJSON street grids of 10^3 to 10^5 edges
+//! (`load_grid/*`, throughput in edges; the text is generated in memory before timing).
+//! Peak memory per size: `cargo run --release -p standoff-targets --example map_load`.
 
 use std::hint::black_box;
 
-use criterion::{Criterion, criterion_main};
+use criterion::{Criterion, Throughput, criterion_main};
 use glam::DVec2;
 use rand::SeedableRng;
 use rand_pcg::Pcg64;
+use standoff_targets::road::street_grid_geojson;
 use standoff_targets::{RoadMotion, RoadNetwork};
 
 const KOUVOLA: &str = include_str!("../../../scenarios/maps/osm-roads-kouvola.geojson");
@@ -47,9 +50,23 @@ fn road(c: &mut Criterion) {
     });
 }
 
+fn load_grid(c: &mut Criterion) {
+    let mut group = c.benchmark_group("load_grid");
+    group.sample_size(10);
+    for n in [23, 71, 224] {
+        let text = street_grid_geojson(n, n, 100.0);
+        let edges = 2 * n * n - 2 * n;
+        group.throughput(Throughput::Elements(edges as u64));
+        group.bench_function(format!("{n}x{n}_{edges}_edges"), |b| {
+            b.iter(|| RoadNetwork::from_geojson_str(black_box(&text), None).expect("loads"))
+        });
+    }
+    group.finish();
+}
+
 /// The generated group function carries no doc comment, so it lives in its own module.
 mod group {
     #![allow(missing_docs)]
-    criterion::criterion_group!(benches, super::road);
+    criterion::criterion_group!(benches, super::road, super::load_grid);
 }
 criterion_main!(group::benches);

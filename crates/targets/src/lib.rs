@@ -101,6 +101,7 @@ mod constant_velocity;
 mod error;
 mod model;
 mod ncv;
+mod normal;
 pub mod paper;
 pub mod road;
 mod stationary;
@@ -111,6 +112,7 @@ pub use constant_velocity::ConstantVelocity;
 pub use error::TargetError;
 pub use model::{TargetModel, TargetState};
 pub use ncv::{NcvParams, NearlyConstantVelocity};
+pub use normal::standard_normal;
 pub use road::{
     LocalProjection, MAX_LANE_CHANGES_PER_ADVANCE, RoadEdge, RoadMotion, RoadNetwork, RoadPosition,
     RoadWalker,

@@ -1,5 +1,6 @@
 //! Driving along the lanes: branching, U-turns, dead ends and one-way streets (section 3.3.1).
 
+use glam::DVec2;
 use rand::Rng;
 use rand_pcg::Pcg64;
 
@@ -59,7 +60,89 @@ impl RoadNetwork {
     /// assert_eq!(net.direction(&pos), -DVec2::X);
     /// # Ok::<(), standoff_targets::TargetError>(())
     /// ```
+    #[inline]
     pub fn advance(
+        &self,
+        pos: &mut RoadPosition,
+        distance_m: f64,
+        u_turn_probability: f64,
+        rng: &mut Pcg64,
+    ) -> f64 {
+        // The common case, inline: the distance ends on the same lane. The same operations
+        // as the first turn of the loop below, so the same result bit for bit.
+        if let Some(lane) = self.lanes.get(pos.lane) {
+            let offset = Self::clamped_offset(lane, pos.offset_m);
+            // `left` is finite, so this also refuses a NaN or infinite distance.
+            if distance_m > 0.0 && distance_m < lane.length_m - offset {
+                pos.offset_m = offset + distance_m;
+                return distance_m;
+            }
+        }
+        self.advance_across(pos, distance_m, u_turn_probability, rng)
+    }
+
+    /// [`Self::advance`], then [`Self::point`] of the new position: the distance driven and
+    /// the point, the same bits as the two calls, with one lane lookup when the distance
+    /// ends on the same lane (the common case of a particle step, inlined into the caller).
+    ///
+    /// ```
+    /// use glam::DVec2;
+    /// use rand::SeedableRng;
+    /// use standoff_targets::{RoadEdge, RoadNetwork};
+    ///
+    /// let net = RoadNetwork::new(
+    ///     vec![DVec2::ZERO, DVec2::new(100.0, 0.0)],
+    ///     &[RoadEdge { from: 0, to: 1, oneway: false }],
+    /// )?;
+    /// let mut rng = rand_pcg::Pcg64::seed_from_u64(1);
+    /// let mut pos = net.closest_towards(DVec2::new(20.0, 3.0), DVec2::X);
+    /// let (driven, point) = net.advance_point(&mut pos, 30.0, 0.0, &mut rng);
+    /// assert_eq!((driven, point), (30.0, DVec2::new(50.0, 0.0)));
+    /// assert_eq!(point, net.point(&pos));
+    /// # Ok::<(), standoff_targets::TargetError>(())
+    /// ```
+    #[inline(always)]
+    pub fn advance_point(
+        &self,
+        pos: &mut RoadPosition,
+        distance_m: f64,
+        u_turn_probability: f64,
+        rng: &mut Pcg64,
+    ) -> (f64, DVec2) {
+        if let Some(lane) = self.lanes.get(pos.lane) {
+            let offset = Self::clamped_offset(lane, pos.offset_m);
+            if distance_m > 0.0 && distance_m < lane.length_m - offset {
+                let new = offset + distance_m;
+                pos.offset_m = new;
+                // `clamped_offset(new)`: `new` is positive and not NaN.
+                let on_lane = if new > lane.length_m {
+                    lane.length_m
+                } else {
+                    new
+                };
+                let s = on_lane / lane.length_m;
+                return (distance_m, lane.start.lerp(lane.end, s));
+            }
+        }
+        self.advance_point_across(pos, distance_m, u_turn_probability, rng)
+    }
+
+    /// [`Self::advance_point`] when the distance reaches the lane's end (or the input is odd).
+    #[inline(never)]
+    fn advance_point_across(
+        &self,
+        pos: &mut RoadPosition,
+        distance_m: f64,
+        u_turn_probability: f64,
+        rng: &mut Pcg64,
+    ) -> (f64, DVec2) {
+        let driven = self.advance_across(pos, distance_m, u_turn_probability, rng);
+        (driven, self.point(pos))
+    }
+
+    /// [`Self::advance`] when the distance reaches the lane's end (or the input is odd).
+    #[inline(never)]
+    fn advance_across(
         &self,
         pos: &mut RoadPosition,
         distance_m: f64,
@@ -135,7 +218,6 @@ mod tests {
     use super::*;
     use crate::road::network::tests::line;
     use approx::assert_abs_diff_eq;
-    use glam::DVec2;
     use rand::SeedableRng;
 
     #[test]

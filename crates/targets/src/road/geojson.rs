@@ -1,86 +1,419 @@
 //! Road networks from GeoJSON (OpenStreetMap exports): split ways at shared vertices.
+//!
+//! The text is read with serde straight into the few typed fields a road map needs (the
+//! `type`s, the line coordinates as flat numbers, the `oneway` property); every other
+//! member is skipped without being built, and the features are turned into ways as they
+//! are read, so no JSON tree of the whole document is ever held.
 
 use std::collections::HashMap;
+use std::fmt;
 
-use ::geojson::{Feature, GeoJson, Geometry, GeometryValue, JsonValue, Position};
 use glam::DVec2;
+use serde::Deserialize;
+use serde::de::{self, DeserializeSeed, Deserializer, IgnoredAny, SeqAccess, Visitor};
 
-use super::network::{EdgeDirs, MIN_EDGE_LENGTH_M, RoadNetwork};
+use super::network::{EdgeDirs, FastHash, MIN_EDGE_LENGTH_M, RoadNetwork};
 use super::projection::LocalProjection;
 use crate::TargetError;
 
 /// Driving direction of a way, from its `oneway` property.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 enum Oneway {
+    #[default]
     No,
     Forward,
     Backward,
 }
 
-/// `oneway` = `yes`/`1`/`true` (string, number or boolean): forward; `-1`: reversed; anything
-/// else (absent, `null`, `no`, `reversible`, ...): two-way.
-fn oneway_of(value: Option<&JsonValue>) -> Oneway {
-    match value {
-        Some(JsonValue::Bool(true)) => Oneway::Forward,
-        Some(JsonValue::Number(n)) => match n.as_f64() {
-            Some(1.0) => Oneway::Forward,
-            Some(-1.0) => Oneway::Backward,
-            _ => Oneway::No,
-        },
-        Some(JsonValue::String(s)) => match s.trim().to_ascii_lowercase().as_str() {
-            "yes" | "1" | "true" => Oneway::Forward,
-            "-1" => Oneway::Backward,
-            _ => Oneway::No,
-        },
-        _ => Oneway::No,
+impl Oneway {
+    /// `yes`/`1`/`true` (any case, trimmed): forward; `-1`: reversed; anything else: two-way.
+    fn of_str(s: &str) -> Self {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "yes" | "1" | "true" => Self::Forward,
+            "-1" => Self::Backward,
+            _ => Self::No,
+        }
+    }
+
+    fn of_number(n: f64) -> Self {
+        if n == 1.0 {
+            Self::Forward
+        } else if n == -1.0 {
+            Self::Backward
+        } else {
+            Self::No
+        }
     }
 }
 
-/// One way: its vertices (lon, lat) and direction, and the feature it came from.
-struct Way<'a> {
-    feature: usize,
-    coords: &'a [Position],
-    oneway: Oneway,
-}
-
-fn collect_lines<'a>(
-    geometry: &'a Geometry,
-    feature: usize,
-    oneway: Oneway,
-    out: &mut Vec<Way<'a>>,
-) {
-    match &geometry.value {
-        GeometryValue::LineString { coordinates } => out.push(Way {
-            feature,
-            coords: coordinates,
-            oneway,
-        }),
-        GeometryValue::MultiLineString { coordinates } => {
-            out.extend(coordinates.iter().map(|c| Way {
-                feature,
-                coords: c,
-                oneway,
-            }))
-        }
-        GeometryValue::GeometryCollection { geometries } => {
-            for g in geometries {
-                collect_lines(g, feature, oneway, out);
+/// `oneway` = `yes`/`1`/`true` (string, number or boolean): forward; `-1`: reversed; anything
+/// else (absent, `null`, `no`, `reversible`, an object, ...): two-way.
+impl<'de> Deserialize<'de> for Oneway {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Oneway;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("any JSON value")
+            }
+            fn visit_bool<E>(self, v: bool) -> Result<Oneway, E> {
+                Ok(if v { Oneway::Forward } else { Oneway::No })
+            }
+            fn visit_i64<E>(self, v: i64) -> Result<Oneway, E> {
+                Ok(Oneway::of_number(v as f64))
+            }
+            fn visit_u64<E>(self, v: u64) -> Result<Oneway, E> {
+                Ok(Oneway::of_number(v as f64))
+            }
+            fn visit_f64<E>(self, v: f64) -> Result<Oneway, E> {
+                Ok(Oneway::of_number(v))
+            }
+            fn visit_str<E>(self, v: &str) -> Result<Oneway, E> {
+                Ok(Oneway::of_str(v))
+            }
+            fn visit_unit<E>(self) -> Result<Oneway, E> {
+                Ok(Oneway::No)
+            }
+            fn visit_none<E>(self) -> Result<Oneway, E> {
+                Ok(Oneway::No)
+            }
+            fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Oneway, D::Error> {
+                d.deserialize_any(self)
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Oneway, A::Error> {
+                while seq.next_element::<IgnoredAny>()?.is_some() {}
+                Ok(Oneway::No)
+            }
+            fn visit_map<A: de::MapAccess<'de>>(self, mut map: A) -> Result<Oneway, A::Error> {
+                while map.next_entry::<IgnoredAny, IgnoredAny>()?.is_some() {}
+                Ok(Oneway::No)
             }
         }
-        _ => {}
+        d.deserialize_any(V)
     }
 }
 
-fn feature_lines<'a>(f: &'a Feature, index: usize, out: &mut Vec<Way<'a>>) {
-    if let Some(g) = &f.geometry {
-        collect_lines(g, index, oneway_of(f.property("oneway")), out);
+/// The `type` member of a GeoJSON object.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    FeatureCollection,
+    Feature,
+    Point,
+    MultiPoint,
+    LineString,
+    MultiLineString,
+    Polygon,
+    MultiPolygon,
+    GeometryCollection,
+}
+
+impl<'de> Deserialize<'de> for Kind {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl Visitor<'_> for V {
+            type Value = Kind;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a GeoJSON type name")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Kind, E> {
+                Ok(match v {
+                    "FeatureCollection" => Kind::FeatureCollection,
+                    "Feature" => Kind::Feature,
+                    "Point" => Kind::Point,
+                    "MultiPoint" => Kind::MultiPoint,
+                    "LineString" => Kind::LineString,
+                    "MultiLineString" => Kind::MultiLineString,
+                    "Polygon" => Kind::Polygon,
+                    "MultiPolygon" => Kind::MultiPolygon,
+                    "GeometryCollection" => Kind::GeometryCollection,
+                    _ => return Err(E::custom(format!("unknown GeoJSON type {v:?}"))),
+                })
+            }
+        }
+        d.deserialize_str(V)
+    }
+}
+
+/// The `properties` of a feature: only `oneway` is read.
+#[derive(Debug, Default, Deserialize)]
+struct Properties {
+    #[serde(default)]
+    oneway: Oneway,
+}
+
+/// A `coordinates` member of any nesting depth, flat: every number in order, and where
+/// each array closes (its depth, 1 for the member itself, and the count of numbers read
+/// by then).
+#[derive(Debug, Default)]
+struct Coords {
+    nums: Vec<f64>,
+    closes: Vec<(u8, u32)>,
+    /// Bit `k` set: some number sits directly in an array of depth `k`.
+    number_depths: u32,
+}
+
+/// Reads the elements of one array of depth `depth` into a [`Coords`].
+struct ArraySeed<'a> {
+    out: &'a mut Coords,
+    depth: u8,
+}
+
+/// Reads one element of an array of depth `depth`: a number, or an array one deeper.
+struct ElementSeed<'a> {
+    out: &'a mut Coords,
+    depth: u8,
+}
+
+impl<'de> DeserializeSeed<'de> for ArraySeed<'_> {
+    type Value = ();
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
+        d.deserialize_seq(self)
+    }
+}
+
+impl<'de> Visitor<'de> for ArraySeed<'_> {
+    type Value = ();
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("an array of coordinates")
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
+        let depth = self.depth;
+        while seq
+            .next_element_seed(ElementSeed {
+                out: &mut *self.out,
+                depth,
+            })?
+            .is_some()
+        {}
+        let n = u32::try_from(self.out.nums.len())
+            .map_err(|_| de::Error::custom("too many coordinates"))?;
+        self.out.closes.push((depth, n));
+        Ok(())
+    }
+}
+
+impl<'de> DeserializeSeed<'de> for ElementSeed<'_> {
+    type Value = ();
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
+        d.deserialize_any(self)
+    }
+}
+
+impl ElementSeed<'_> {
+    fn number(self, v: f64) {
+        self.out.nums.push(v);
+        self.out.number_depths |= 1 << self.depth.min(31);
+    }
+}
+
+impl<'de> Visitor<'de> for ElementSeed<'_> {
+    type Value = ();
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a number or an array of coordinates")
+    }
+    fn visit_f64<E>(self, v: f64) -> Result<(), E> {
+        self.number(v);
+        Ok(())
+    }
+    fn visit_i64<E>(self, v: i64) -> Result<(), E> {
+        self.number(v as f64);
+        Ok(())
+    }
+    fn visit_u64<E>(self, v: u64) -> Result<(), E> {
+        self.number(v as f64);
+        Ok(())
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<(), A::Error> {
+        if self.depth >= 8 {
+            return Err(de::Error::custom("coordinates nested deeper than 8 arrays"));
+        }
+        ArraySeed {
+            out: self.out,
+            depth: self.depth + 1,
+        }
+        .visit_seq(seq)
+    }
+}
+
+impl<'de> Deserialize<'de> for Coords {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let mut out = Coords::default();
+        ArraySeed {
+            out: &mut out,
+            depth: 1,
+        }
+        .deserialize(d)?;
+        Ok(out)
+    }
+}
+
+/// One GeoJSON object: a FeatureCollection, a Feature or a Geometry (only the members a
+/// road map needs; the others are skipped unread).
+#[derive(Debug, Deserialize)]
+struct Object {
+    #[serde(rename = "type")]
+    kind: Kind,
+    /// A FeatureCollection's features, turned into ways as they are read.
+    #[serde(default)]
+    features: Option<Features>,
+    #[serde(default)]
+    geometry: Option<Box<Object>>,
+    #[serde(default)]
+    properties: Option<Properties>,
+    #[serde(default)]
+    coordinates: Option<Coords>,
+    #[serde(default)]
+    geometries: Option<Vec<Object>>,
+}
+
+/// Every way of a document: positions as flat numbers, each way a range of positions.
+#[derive(Debug, Default)]
+struct Lines {
+    /// Every position's numbers, one after another.
+    nums: Vec<f64>,
+    /// End (in `nums`) of each position.
+    position_ends: Vec<usize>,
+    ways: Vec<Way>,
+}
+
+/// One way: the end of its positions (in `Lines::position_ends`), its feature and direction.
+#[derive(Debug, Clone, Copy)]
+struct Way {
+    end: usize,
+    feature: usize,
+    oneway: Oneway,
+}
+
+impl Lines {
+    /// The positions of way `w`, each as its numbers.
+    fn positions(&self, w: usize) -> impl Iterator<Item = &[f64]> + '_ {
+        let start = if w == 0 { 0 } else { self.ways[w - 1].end };
+        let ends = &self.position_ends[start..self.ways[w].end];
+        let mut from = if start == 0 {
+            0
+        } else {
+            self.position_ends[start - 1]
+        };
+        ends.iter().map(move |&end| {
+            let p = &self.nums[from..end];
+            from = end;
+            p
+        })
+    }
+
+    /// Adds the line geometries of `obj` (a Geometry) for feature `feature`.
+    fn add_geometry(&mut self, obj: &Object, feature: usize, oneway: Oneway) -> Result<(), String> {
+        // Depth of the arrays that are positions: 2 in a LineString, 3 in a MultiLineString.
+        let position_depth = match obj.kind {
+            Kind::LineString => 2,
+            Kind::MultiLineString => 3,
+            Kind::GeometryCollection => {
+                for g in obj.geometries.iter().flatten() {
+                    self.add_geometry(g, feature, oneway)?;
+                }
+                return Ok(());
+            }
+            Kind::Feature | Kind::FeatureCollection => {
+                return Err(format!("a {:?} where a geometry is expected", obj.kind));
+            }
+            _ => return Ok(()),
+        };
+        let Some(c) = &obj.coordinates else {
+            return Err(format!("a {:?} without coordinates", obj.kind));
+        };
+        if c.number_depths & !(1 << position_depth) != 0 {
+            return Err(format!(
+                "{:?} coordinates must be {}",
+                obj.kind,
+                if position_depth == 2 {
+                    "an array of positions"
+                } else {
+                    "an array of arrays of positions"
+                }
+            ));
+        }
+        let base = self.nums.len();
+        self.nums.extend_from_slice(&c.nums);
+        for &(depth, n) in &c.closes {
+            if depth == position_depth {
+                self.position_ends.push(base + n as usize);
+            } else if depth + 1 == position_depth {
+                self.ways.push(Way {
+                    end: self.position_ends.len(),
+                    feature,
+                    oneway,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Adds the lines of feature `obj` (index `feature`).
+    fn add_feature(&mut self, obj: &Object, feature: usize) -> Result<(), String> {
+        if obj.kind != Kind::Feature {
+            return Err(format!("a {:?} where a Feature is expected", obj.kind));
+        }
+        let oneway = obj.properties.as_ref().map_or(Oneway::No, |p| p.oneway);
+        match &obj.geometry {
+            Some(g) => self.add_geometry(g, feature, oneway),
+            None => Ok(()),
+        }
+    }
+}
+
+/// A FeatureCollection's `features`, read one feature at a time into [`Lines`].
+#[derive(Debug, Default)]
+struct Features(Lines);
+
+impl<'de> Deserialize<'de> for Features {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Features;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("an array of features")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Features, A::Error> {
+                let mut lines = Lines::default();
+                let mut i = 0;
+                while let Some(f) = seq.next_element::<Object>()? {
+                    lines
+                        .add_feature(&f, i)
+                        .map_err(|m| de::Error::custom(format!("feature {i}: {m}")))?;
+                    i += 1;
+                }
+                Ok(Features(lines))
+            }
+        }
+        d.deserialize_seq(V)
+    }
+}
+
+/// The ways of a GeoJSON document.
+fn read_lines(text: &str) -> Result<Lines, TargetError> {
+    let bad = |message: String| TargetError::GeoJson { message };
+    let doc: Object = serde_json::from_str(text).map_err(|e| bad(e.to_string()))?;
+    match doc.kind {
+        Kind::FeatureCollection => match doc.features {
+            Some(Features(lines)) => Ok(lines),
+            None => Err(bad("a FeatureCollection without features".into())),
+        },
+        Kind::Feature => {
+            let mut lines = Lines::default();
+            lines.add_feature(&doc, 0).map_err(bad)?;
+            Ok(lines)
+        }
+        _ => {
+            let mut lines = Lines::default();
+            lines.add_geometry(&doc, 0, Oneway::No).map_err(bad)?;
+            Ok(lines)
+        }
     }
 }
 
 /// (lon, lat) of a position, checked.
-fn lon_lat(p: &Position, feature: usize) -> Result<(f64, f64), TargetError> {
-    let s = p.as_slice();
-    match s {
+fn lon_lat(p: &[f64], feature: usize) -> Result<(f64, f64), TargetError> {
+    match p {
         [lon, lat, ..]
             if lon.is_finite()
                 && lat.is_finite()
@@ -91,7 +424,7 @@ fn lon_lat(p: &Position, feature: usize) -> Result<(f64, f64), TargetError> {
         }
         _ => Err(TargetError::BadCoordinate {
             feature,
-            position: s.to_vec(),
+            position: p.to_vec(),
         }),
     }
 }
@@ -145,28 +478,14 @@ impl RoadNetwork {
         text: &str,
         reference: Option<(f64, f64)>,
     ) -> Result<Self, TargetError> {
-        let doc: GeoJson = text
-            .parse()
-            .map_err(|e: ::geojson::Error| TargetError::GeoJson {
-                message: e.to_string(),
-            })?;
-        let mut ways = Vec::new();
-        match &doc {
-            GeoJson::FeatureCollection(fc) => {
-                for (i, f) in fc.features.iter().enumerate() {
-                    feature_lines(f, i, &mut ways);
-                }
-            }
-            GeoJson::Feature(f) => feature_lines(f, 0, &mut ways),
-            GeoJson::Geometry(g) => collect_lines(g, 0, Oneway::No, &mut ways),
-        }
-        if ways.is_empty() {
+        let lines = read_lines(text)?;
+        if lines.ways.is_empty() {
             return Err(TargetError::NoLineFeatures);
         }
         // Check every position and find the bounding box.
         let (mut lo, mut hi) = (DVec2::INFINITY, DVec2::NEG_INFINITY);
-        for w in &ways {
-            for p in w.coords {
+        for (k, w) in lines.ways.iter().enumerate() {
+            for p in lines.positions(k) {
                 let (lon, lat) = lon_lat(p, w.feature)?;
                 lo = lo.min(DVec2::new(lon, lat));
                 hi = hi.max(DVec2::new(lon, lat));
@@ -179,13 +498,16 @@ impl RoadNetwork {
         };
         let proj = LocalProjection::new(ref_lon, ref_lat)?;
 
-        let mut index: HashMap<(u64, u64), usize> = HashMap::new();
+        let positions = lines.position_ends.len();
+        let mut index: HashMap<(u64, u64), usize, FastHash> =
+            HashMap::with_capacity_and_hasher(positions, FastHash);
         let mut nodes: Vec<DVec2> = Vec::new();
-        let mut edges: Vec<EdgeDirs> = Vec::new();
-        let mut edge_of_pair: HashMap<(usize, usize), usize> = HashMap::new();
-        for w in &ways {
+        let mut edges: Vec<EdgeDirs> = Vec::with_capacity(positions);
+        let mut edge_of_pair: HashMap<(usize, usize), usize, FastHash> =
+            HashMap::with_capacity_and_hasher(positions, FastHash);
+        for (k, w) in lines.ways.iter().enumerate() {
             let mut prev: Option<usize> = None;
-            for p in w.coords {
+            for p in lines.positions(k) {
                 let (lon, lat) = lon_lat(p, w.feature)?;
                 let next_id = nodes.len();
                 let id = *index.entry(key(lon, lat)).or_insert(next_id);
@@ -250,6 +572,7 @@ impl RoadNetwork {
             e.a = new_index[e.a];
             e.b = new_index[e.b];
         }
+        drop(lines);
         let names = vec![None; kept.len()];
         RoadNetwork::checked(kept, names, edges, Some(proj.reference()))
     }
@@ -271,31 +594,23 @@ mod tests {
 
     #[test]
     fn oneway_values() {
-        let j = |s: &str| serde_json_value(s);
-        assert_eq!(oneway_of(Some(&j(r#""yes""#))), Oneway::Forward);
-        assert_eq!(oneway_of(Some(&j(r#""1""#))), Oneway::Forward);
-        assert_eq!(oneway_of(Some(&j(r#""true""#))), Oneway::Forward);
-        assert_eq!(oneway_of(Some(&j("true"))), Oneway::Forward);
-        assert_eq!(oneway_of(Some(&j("1"))), Oneway::Forward);
-        assert_eq!(oneway_of(Some(&j(r#""-1""#))), Oneway::Backward);
-        assert_eq!(oneway_of(Some(&j("-1"))), Oneway::Backward);
-        assert_eq!(oneway_of(Some(&j(r#""no""#))), Oneway::No);
-        assert_eq!(oneway_of(Some(&j("null"))), Oneway::No);
-        assert_eq!(oneway_of(None), Oneway::No);
-    }
-
-    fn serde_json_value(s: &str) -> JsonValue {
-        // The geojson crate parses JSON for us: wrap the value as a property.
-        let text = line(&format!(r#"{{"v": {s}}}"#), "[[0, 0], [1, 1]]");
-        let f: Feature = text
-            .parse::<GeoJson>()
-            .ok()
-            .and_then(|g| match g {
-                GeoJson::Feature(f) => Some(f),
-                _ => None,
-            })
-            .expect("valid test feature");
-        f.property("v").cloned().expect("property v")
+        let j = |s: &str| serde_json::from_str::<Oneway>(s).unwrap();
+        assert_eq!(j(r#""yes""#), Oneway::Forward);
+        assert_eq!(j(r#"" YES ""#), Oneway::Forward);
+        assert_eq!(j(r#""1""#), Oneway::Forward);
+        assert_eq!(j(r#""true""#), Oneway::Forward);
+        assert_eq!(j("true"), Oneway::Forward);
+        assert_eq!(j("1"), Oneway::Forward);
+        assert_eq!(j("1.0"), Oneway::Forward);
+        assert_eq!(j(r#""-1""#), Oneway::Backward);
+        assert_eq!(j("-1"), Oneway::Backward);
+        assert_eq!(j(r#""no""#), Oneway::No);
+        assert_eq!(j("false"), Oneway::No);
+        assert_eq!(j("null"), Oneway::No);
+        assert_eq!(j("2"), Oneway::No);
+        assert_eq!(j(r#"{"a": [1, "yes"]}"#), Oneway::No);
+        assert_eq!(j(r#"["yes"]"#), Oneway::No);
+        assert_eq!(Properties::default().oneway, Oneway::No);
     }
 
     #[test]

@@ -7,6 +7,7 @@
 mod closest;
 mod drive;
 mod geojson;
+mod grid;
 mod network;
 mod projection;
 mod strong;
@@ -14,6 +15,7 @@ mod toml_map;
 mod walker;
 
 pub use drive::MAX_LANE_CHANGES_PER_ADVANCE;
+pub use grid::street_grid_geojson;
 pub use network::{RoadEdge, RoadNetwork, RoadPosition};
 pub use projection::LocalProjection;
 pub use walker::{RoadMotion, RoadWalker};

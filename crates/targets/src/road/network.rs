@@ -1,6 +1,7 @@
 //! The road graph: nodes, straight edges, directed lanes, and motion along the lanes.
 
 use std::collections::HashSet;
+use std::hash::{BuildHasher, Hasher};
 
 use glam::DVec2;
 use petgraph::unionfind::UnionFind;
@@ -9,6 +10,46 @@ use crate::{TargetError, validate};
 
 /// Road segments must be longer than this, m.
 pub(crate) const MIN_EDGE_LENGTH_M: f64 = 1e-6;
+
+/// A fast, deterministic hasher for the integer keys of map loading (node indices, bit
+/// patterns of coordinates): a multiply-rotate mix per word (the `FxHash` of rustc). Not
+/// resistant to chosen collisions, which costs at worst time on a hostile map, never a
+/// wrong result.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct FastHash;
+
+/// The state of [`FastHash`].
+#[derive(Debug, Default)]
+pub(crate) struct FastHasher(u64);
+
+impl Hasher for FastHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+impl BuildHasher for FastHash {
+    type Hasher = FastHasher;
+    fn build_hasher(&self) -> FastHasher {
+        FastHasher(0)
+    }
+}
 
 /// One straight road segment between two nodes, as given to [`RoadNetwork::new`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -70,10 +111,15 @@ pub(super) struct Edge {
 
 #[derive(Debug, Clone)]
 pub(super) struct Lane {
+    /// Position of the start node, m (a copy of `nodes[from]`, read without a second
+    /// lookup by [`RoadNetwork::point`]).
+    pub(super) start: DVec2,
+    /// Position of the end node, m (a copy of `nodes[to]`).
+    pub(super) end: DVec2,
+    pub(super) length_m: f64,
     pub(super) edge: usize,
     pub(super) from: usize,
     pub(super) to: usize,
-    pub(super) length_m: f64,
     pub(super) dir: DVec2,
     pub(super) reverse: Option<usize>,
 }
@@ -180,7 +226,7 @@ impl RoadNetwork {
             validate::point(|| format!("node {}", name(i)), p)?;
         }
         let mut used = vec![false; nodes.len()];
-        let mut seen = HashSet::new();
+        let mut seen = HashSet::with_capacity_and_hasher(edges.len(), FastHash);
         for (k, e) in edges.iter().enumerate() {
             for n in [e.a, e.b] {
                 if n >= nodes.len() {
@@ -235,6 +281,8 @@ impl RoadNetwork {
             let dir = (pb - pa) / length_m;
             let mut lane = |from: usize, to: usize, dir: DVec2| {
                 lanes.push(Lane {
+                    start: nodes[from],
+                    end: nodes[to],
                     edge: k,
                     from,
                     to,
@@ -263,16 +311,20 @@ impl RoadNetwork {
             degree[d.b] += 1;
             uf.union(d.a, d.b);
         }
+        // Components numbered in the order of their first node.
         let labels = uf.into_labeling();
-        let mut renumber = std::collections::HashMap::new();
+        let mut renumber = vec![usize::MAX; nodes.len()];
+        let mut component_count = 0;
         let component: Vec<usize> = labels
             .iter()
-            .map(|l| {
-                let next = renumber.len();
-                *renumber.entry(*l).or_insert(next)
+            .map(|&l| {
+                if renumber[l] == usize::MAX {
+                    renumber[l] = component_count;
+                    component_count += 1;
+                }
+                renumber[l]
             })
             .collect();
-        let component_count = renumber.len();
         Self {
             nodes,
             names,
@@ -387,30 +439,40 @@ impl RoadNetwork {
     }
 
     /// The lane a position is on, falling back to lane 0 for a foreign position.
+    #[inline]
     pub(super) fn lane_of(&self, pos: &RoadPosition) -> &Lane {
         self.lanes.get(pos.lane).unwrap_or(&self.lanes[0])
     }
 
     /// Offset clamped onto the lane (NaN becomes 0).
+    #[inline]
     pub(super) fn clamped_offset(lane: &Lane, offset_m: f64) -> f64 {
-        if offset_m.is_nan() {
-            0.0
+        // `offset_m.clamp(0.0, lane.length_m)` for a number (so -0.0 stays -0.0), without
+        // its check of the limits (a lane is longer than 0).
+        if offset_m >= 0.0 {
+            if offset_m <= lane.length_m {
+                offset_m
+            } else {
+                lane.length_m
+            }
         } else {
-            offset_m.clamp(0.0, lane.length_m)
+            0.0
         }
     }
 
     /// The point of `pos`, m. A position from another network (lane out of range) is read
     /// on lane 0, and an offset outside the lane is clamped onto it: the result is always a
     /// point of this network.
+    #[inline]
     pub fn point(&self, pos: &RoadPosition) -> DVec2 {
         let lane = self.lane_of(pos);
         let s = Self::clamped_offset(lane, pos.offset_m) / lane.length_m;
-        self.nodes[lane.from].lerp(self.nodes[lane.to], s)
+        lane.start.lerp(lane.end, s)
     }
 
     /// Unit driving direction at `pos` (the lane's direction). A position from another
     /// network (lane out of range) is read on lane 0, as in [`RoadNetwork::point`].
+    #[inline]
     pub fn direction(&self, pos: &RoadPosition) -> DVec2 {
         self.lane_of(pos).dir
     }

@@ -4,7 +4,6 @@ use std::sync::Arc;
 
 use glam::DVec2;
 use rand::Rng;
-use rand_distr::StandardNormal;
 use rand_pcg::Pcg64;
 
 use super::network::{RoadNetwork, RoadPosition};
@@ -66,9 +65,11 @@ impl RoadMotion {
     /// Edges (no panic, no NaN): a NaN sum gives `speed_min_m_s`; with inconsistent limits
     /// (`speed_min_m_s > speed_max_m_s`, which [`RoadMotion::validate`] refuses) the maximum
     /// wins, and a NaN limit is ignored; if everything is NaN the result is 0.
+    #[inline]
     pub fn sample_step_speed(&self, base_speed_m_s: f64, rng: &mut Pcg64) -> f64 {
         let noise = if self.speed_noise_std_m_s > 0.0 {
-            let z: f64 = rng.sample(StandardNormal);
+            // The draw of `rand_distr::StandardNormal`, inlined.
+            let z = crate::standard_normal(rng);
             self.speed_noise_std_m_s * z
         } else {
             0.0

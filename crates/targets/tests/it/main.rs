@@ -2,6 +2,7 @@
 
 mod bad_input;
 mod crossroads;
+mod geojson_reader;
 mod kinematic;
 mod osm;
 mod overshoot;
