@@ -37,6 +37,24 @@ pub(crate) struct ScenarioFile {
     pub sweep: Option<toml::Table>,
     /// `[conditions]`: roll dynamics, wind estimate, turbulence, target sensor.
     pub conditions: Option<ConditionsFile>,
+    /// `[team]`: coordinated standoff tracking by two or more UAVs.
+    pub team: Option<TeamFile>,
+}
+
+/// `[team]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct TeamFile {
+    pub phase_offsets_deg: Option<Vec<f64>>,
+    pub coordination: Option<String>,
+    pub neighbours: Option<String>,
+    pub min_separation_m: Option<f64>,
+    pub phase_gain_1_s: Option<f64>,
+    pub dcf_gain_m_rad: Option<f64>,
+    pub message_period_s: Option<f64>,
+    pub latency_s: Option<f64>,
+    pub loss_probability: Option<f64>,
+    pub timeout_s: Option<f64>,
 }
 
 /// `[conditions]`.
@@ -97,6 +115,7 @@ pub(crate) struct UavFile {
     pub fov_radius_m: Option<f64>,
     pub detection_probability: Option<f64>,
     pub measurement_noise_std_m: Option<f64>,
+    pub lost_at_s: Option<f64>,
 }
 
 /// `[target]`: one flat table; which keys apply depends on `model`.

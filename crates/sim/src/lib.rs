@@ -80,6 +80,7 @@ mod error;
 mod file;
 mod guard;
 pub mod keyed;
+mod law;
 pub mod limits;
 mod locate;
 mod metrics;
@@ -91,6 +92,7 @@ mod scenario;
 mod summary;
 pub mod sweep;
 mod targets;
+pub mod team;
 mod tracking;
 mod trajectory;
 mod validate;
@@ -106,7 +108,10 @@ pub use scenario::{
     SimSettings, TargetSpec, UavConfig,
 };
 pub use summary::{Summary, UavSummary, summary_json};
-pub use trajectory::{Sample, SampleIter, TrackSample, Trajectory, UavSample, trajectory_csv};
+pub use team::metrics::{TeamLoss, TeamSummary};
+pub use trajectory::{
+    Sample, SampleIter, TeamSample, TrackSample, Trajectory, UavSample, trajectory_csv,
+};
 pub use validate::{load_scenario, parse_scenario};
 
 /// Everything a run produces.

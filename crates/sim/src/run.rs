@@ -35,41 +35,27 @@ use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use standoff_guidance::UavLimits;
 use standoff_guidance::wind::follow_course;
-use standoff_guidance::{
-    GuidanceCommand, GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, Tvfg,
-};
+use standoff_guidance::{GuidanceCommand, GuidanceInput, GuidanceLaw};
 
 use crate::RunResult;
 use crate::avoid::{Aim, Avoider};
 use crate::conditions::ConditionsRun;
 use crate::guard::{Guard, Unguarded};
+use crate::law::Law;
 use crate::metrics::MetricsAcc;
 use crate::plot::{ObstacleOutline, PlotData, UavPath};
 use crate::record::Recorder;
 use crate::scenario::{Flag, LawKind, Scenario, UavConfig};
 use crate::summary::{Summary, UavSummary};
+use crate::team::phase::{Shape, Situation, phase_rad, phase_rate_rad_s};
+use crate::team::{Own, TeamRun};
 use crate::tracking::{Steer, Tracker};
-use crate::trajectory::{TrackSample, Trajectory, UavSample};
-
-/// The guidance law of a UAV.
-fn build_law(cfg: &UavConfig) -> Box<dyn GuidanceLaw> {
-    let (r, dir): (f64, OrbitDirection) = (cfg.standoff_radius_m, cfg.direction);
-    match cfg.law {
-        LawKind::Lvfg => Box::new(Lvfg::new(r, dir)),
-        LawKind::Tvfg => Box::new(Tvfg::new(r, dir)),
-        LawKind::TLvfg => Box::new(TPlusLvfg::new(r, dir)),
-        LawKind::TLvfgPlus => Box::new(
-            standoff_guidance::TlvfgPlus::new(r, dir).with_infeasible_orbit(cfg.infeasible_orbit),
-        ),
-        LawKind::Npfg => Box::new(standoff_guidance::Npfg::new(r, dir, cfg.start.speed_m_s)),
-        LawKind::L1 => Box::new(standoff_guidance::L1::new(r, dir)),
-    }
-}
+use crate::trajectory::{TeamSample, TrackSample, Trajectory, UavSample};
 
 /// One UAV during a run.
 struct UavRun<'a> {
     cfg: &'a UavConfig,
-    law: Box<dyn GuidanceLaw>,
+    law: Law,
     state: standoff_guidance::UavState,
     rng: Pcg64,
     acc: MetricsAcc,
@@ -83,6 +69,51 @@ struct UavRun<'a> {
     worst_clearance: Option<(f64, f64)>,
     /// With `[conditions]`: the UAV's roll state, gusts, wind estimate and target sensor.
     cond: Option<ConditionsRun>,
+    /// This sample's decisions, between the passes of the loop.
+    now: Decision,
+    /// The last sample recorded (a lost team member keeps reporting it).
+    last: Option<UavSample>,
+}
+
+/// What a UAV decided at the current sample, from sensing to its command.
+#[derive(Debug, Clone, Copy)]
+struct Decision {
+    steer: Steer,
+    detected: bool,
+    track: Option<TrackSample>,
+    range_m: f64,
+    /// The point and velocity its phase is measured about (its orbit's reference, or its
+    /// estimate while it searches).
+    team_ref: (DVec2, DVec2),
+    /// The wind its law is given.
+    law_wind: DVec2,
+    /// What the team's coordination asked.
+    shape: Option<Shape>,
+    cmd: GuidanceCommand,
+    reference_pos: DVec2,
+    avoiding: bool,
+}
+
+impl Default for Decision {
+    fn default() -> Self {
+        Self {
+            steer: Steer::FlyTo(DVec2::ZERO),
+            detected: false,
+            track: None,
+            range_m: 0.0,
+            team_ref: (DVec2::ZERO, DVec2::ZERO),
+            law_wind: DVec2::ZERO,
+            shape: None,
+            cmd: GuidanceCommand {
+                heading_rad: 0.0,
+                speed_m_s: 0.0,
+                feasible: true,
+                mode: Default::default(),
+            },
+            reference_pos: DVec2::ZERO,
+            avoiding: false,
+        }
+    }
 }
 
 /// Runs `scenario` to the end and returns its summary, trajectory and plot data.
@@ -144,7 +175,7 @@ pub(crate) fn run_loop(
             .map(|p| Tracker::new(p, i, initial, sim, &mut rng));
         uavs.push(UavRun {
             cfg,
-            law: build_law(cfg),
+            law: Law::new(cfg, cfg.standoff_radius_m),
             state: cfg.start,
             rng,
             modes: Default::default(),
@@ -171,8 +202,17 @@ pub(crate) fn run_loop(
                 .conditions
                 .as_ref()
                 .map(|c| ConditionsRun::new(c, sim.seed, i, initial.pos)),
+            now: Decision::default(),
+            last: None,
         });
     }
+    let mut team = scenario.team.as_ref().map(|t| {
+        TeamRun::new(t, &scenario.uavs, sim.seed)
+            .with_steady_state_from(scenario.metrics.steady_state_from_s)
+    });
+    let mut cmds: Vec<GuidanceCommand> = Vec::with_capacity(uavs.len());
+    let mut before: Vec<DVec2> = Vec::with_capacity(uavs.len());
+    let mut true_phases: Vec<f64> = Vec::with_capacity(uavs.len());
     let every = sim.record_every_steps.max(1);
     let kept = sim.kept_samples();
     // Both columns are allocated here, once: recording a sample allocates nothing.
@@ -182,111 +222,138 @@ pub(crate) fn run_loop(
         let truth = target.state();
         let record = k % every == 0 || k == sim.steps;
         let plan_now = k % sim.planning_every_steps.max(1) == 0;
-        for u in &mut uavs {
-            let range_m = (u.state.pos - truth.pos).length();
-            let (steer, detected, track) = match u.tracker.as_mut() {
-                None => {
-                    let pd = u.cfg.detection_probability;
-                    let in_fov = range_m <= u.cfg.fov_radius_m;
-                    let detected = in_fov && (pd >= 1.0 || u.rng.random::<f64>() < pd);
-                    let (pos, vel) = match (u.cond.as_mut(), scenario.conditions.as_ref()) {
-                        (Some(r), Some(c)) => r.target(c, t_s, truth.pos, truth.vel),
-                        _ => (truth.pos, truth.vel),
-                    };
-                    let steer = Steer::Orbit { pos, vel };
-                    (steer, detected, None)
-                }
-                Some(tracker) => {
-                    let detected = tracker.look(k, dt_s, u.state.pos, truth.pos, &mut u.rng);
-                    if plan_now {
-                        tracker.plan(&u.state, &u.cfg.limits, wind_vel, &mut u.rng);
+        let alive =
+            |team: &Option<TeamRun>, i: usize| team.as_ref().is_none_or(|t| t.alive(i, t_s));
+        // Sensing and steering.
+        for (i, u) in uavs.iter_mut().enumerate() {
+            if alive(&team, i) {
+                sense(u, scenario, k, t_s, plan_now, truth);
+            }
+        }
+        // The team's link and coordination.
+        if let Some(team) = team.as_mut() {
+            let sign = scenario.uavs[0].direction.sign();
+            let own = uavs.iter().map(|u| {
+                flying(u.cfg, t_s).then(|| {
+                    let (ref_pos, ref_vel) = u.now.team_ref;
+                    let rel_pos = u.state.pos - ref_pos;
+                    let ground =
+                        u.state.speed_m_s * DVec2::from_angle(u.state.heading_rad) + wind_vel;
+                    Own {
+                        phase_rad: phase_rad(rel_pos, sign),
+                        phase_rate_rad_s: phase_rate_rad_s(rel_pos, ground - ref_vel, sign),
+                        pos: u.state.pos,
                     }
-                    let steer = tracker.steer(&u.state, &u.cfg.limits, wind_vel);
-                    let est = tracker.estimate();
-                    let searching = matches!(steer, Steer::FlyTo(_) | Steer::Chase(_));
-                    u.acc.tracked((est.mean - truth.pos).length(), searching);
-                    let track = TrackSample {
-                        estimate_pos: est.mean,
-                        estimate_vel: est.mean_vel,
-                        spread_m: est.spread_m,
-                        destination: tracker.destination(),
-                        searching,
-                        modes: tracker.mode_report(),
+                })
+            });
+            team.exchange(t_s, own);
+            for (i, u) in uavs.iter_mut().enumerate() {
+                u.now.shape = None;
+                if let (true, Steer::Orbit { pos, vel }) = (team.alive(i, t_s), u.now.steer) {
+                    let situation = Situation {
+                        rel_pos: u.state.pos - pos,
+                        a: vel - u.now.law_wind,
+                        course: u.law.field(u.state.pos - pos),
+                        sign,
+                        radius_m: u.cfg.standoff_radius_m,
+                        v_nom_m_s: u.cfg.start.speed_m_s,
+                        limits: u.cfg.limits,
+                        dt_s,
                     };
-                    (steer, detected, Some(track))
+                    u.now.shape = team.shape(i, t_s, &situation);
                 }
-            };
-            // The wind the law is given (the estimate, with [conditions]). L1 uses no wind
-            // estimate, only the ground velocity (GPS's, the truth): it gets the true wind.
-            let law_wind = match (u.cond.as_mut(), scenario.conditions.as_ref()) {
-                (Some(r), Some(c)) if u.cfg.law != LawKind::L1 => r.law_wind(c, wind_vel),
-                _ => wind_vel,
-            };
-            let mut avoiding = false;
-            let (cmd, reference_pos) = match (u.avoider.as_mut(), scenario.obstacles.as_ref()) {
-                (Some(av), Some(obstacles)) => {
-                    if plan_now {
-                        av.replan(obstacles, t_s, u.state.pos, aim(steer, u.cfg));
-                    }
-                    match (av.course(u.state.pos), av.goal()) {
-                        (Some(dir), Some(goal)) => {
-                            avoiding = true;
-                            (follow_ground(dir, u.cfg, u.state, wind_vel, dt_s), goal)
+            }
+        }
+        // Commands.
+        for (i, u) in uavs.iter_mut().enumerate() {
+            if alive(&team, i) {
+                command(u, scenario, t_s, plan_now, dt_s);
+            }
+        }
+        // Separation: later members give way to earlier ones.
+        let mut gave_way = 0;
+        if let Some(team) = team.as_mut() {
+            cmds.clear();
+            cmds.extend(uavs.iter().map(|u| u.now.cmd));
+            gave_way = team.separate(
+                t_s,
+                uavs.iter().map(|u| (u.state, u.cfg.limits)),
+                &mut cmds,
+                wind_vel,
+                dt_s,
+            );
+            for (u, c) in uavs.iter_mut().zip(&cmds) {
+                u.now.cmd = *c;
+            }
+        }
+        // Metrics, record, step.
+        let mut in_view = 0;
+        before.clear();
+        true_phases.clear();
+        for (i, u) in uavs.iter_mut().enumerate() {
+            before.push(u.state.pos);
+            if let Some(team) = team.as_ref() {
+                let sign = u.cfg.direction.sign();
+                true_phases.push(phase_rad(u.state.pos - truth.pos, sign));
+                if !team.alive(i, t_s) {
+                    if record {
+                        let mut last = u.last.unwrap_or_else(|| frozen(u));
+                        if let Some(ts) = last.team.as_mut() {
+                            ts.alive = false;
                         }
-                        _ => steered_command(u.law.as_ref(), steer, u.cfg, u.state, law_wind, dt_s),
+                        trajectory.push_uav(last);
+                        if let Some(r) = recorder.as_deref_mut() {
+                            r.uav(None, None);
+                        }
                     }
+                    continue;
                 }
-                _ => steered_command(u.law.as_ref(), steer, u.cfg, u.state, law_wind, dt_s),
-            };
-            // Last: the guard keeps a verified escape from the no-fly zones, whatever the
-            // command above.
-            let cmd = match (u.guard.as_mut(), scenario.obstacles.as_ref()) {
-                (Some(guard), Some(obstacles)) => {
-                    let (cmd, overridden) = guard.filter(&obstacles.field, t_s, u.state, cmd);
-                    avoiding |= overridden;
-                    cmd
-                }
-                _ => cmd,
-            };
-            let in_fov = u.acc.sample(t_s, range_m, cmd.feasible);
+            }
+            let d = u.now;
+            let cmd = d.cmd;
+            let in_fov = u.acc.sample(t_s, d.range_m, cmd.feasible);
+            in_view += usize::from(in_fov);
             u.modes.record(cmd.mode);
             if record {
-                trajectory.push_uav(UavSample {
+                let sample = UavSample {
                     pos: u.state.pos,
                     heading_rad: u.state.heading_rad,
                     speed_m_s: u.state.speed_m_s,
-                    range_m,
+                    range_m: d.range_m,
                     in_fov,
-                    detected,
+                    detected: d.detected,
                     cmd_heading_rad: cmd.heading_rad,
                     cmd_speed_m_s: cmd.speed_m_s,
                     feasible: cmd.feasible,
-                    reference_pos,
-                    track,
-                    avoiding,
+                    reference_pos: d.reference_pos,
+                    track: d.track,
+                    avoiding: d.avoiding,
                     mode: cmd.mode,
-                });
+                    team: team.as_ref().map(|_| TeamSample {
+                        phase_deg: true_phases[i].to_degrees(),
+                        circle_m: d.shape.map_or(u.cfg.standoff_radius_m, |s| s.radius_m),
+                        alive: true,
+                    }),
+                };
+                trajectory.push_uav(sample);
+                u.last = Some(sample);
                 if let Some(r) = recorder.as_deref_mut() {
                     r.uav(u.tracker.as_ref(), u.avoider.as_ref());
                 }
             }
             if k < sim.steps {
-                let before = u.state.pos;
-                match (u.cond.as_mut(), scenario.conditions.as_ref()) {
-                    (Some(r), Some(c)) => {
-                        r.step(c, &mut u.state, &cmd, &u.cfg.limits, wind_vel, dt_s);
-                    }
-                    _ => u.state.step(&cmd, &u.cfg.limits, wind_vel, dt_s),
-                }
-                u.acc.moved((u.state.pos - before).length());
-                if let Some(obstacles) = scenario.obstacles.as_ref() {
-                    // Against the obstacles known when the segment starts.
-                    let c = obstacles
-                        .field
-                        .segment_clearance_m(before, u.state.pos, t_s);
-                    u.acc.clearance(c);
-                    if c.is_finite() && u.worst_clearance.is_none_or(|(w, _)| c < w) {
-                        u.worst_clearance = Some((c, t_s));
+                step(u, scenario, t_s, dt_s);
+            }
+        }
+        if let Some(team) = team.as_mut() {
+            team.measure(t_s, &true_phases, in_view, gave_way);
+            if k < sim.steps {
+                for j in 1..uavs.len() {
+                    for i in 0..j {
+                        if team.alive(i, t_s) && team.alive(j, t_s) {
+                            let (a1, b1) = (uavs[i].state.pos, uavs[j].state.pos);
+                            team.step_separation(before[i], a1, before[j], b1, dt_s);
+                        }
                     }
                 }
             }
@@ -302,7 +369,170 @@ pub(crate) fn run_loop(
             on_step(k + 1);
         }
     }
-    finish(scenario, &uavs, trajectory)
+    let team_summary = team.as_ref().map(|t| t.finish(&scenario.uavs));
+    finish(scenario, &uavs, trajectory, team_summary)
+}
+
+/// `cfg` still flies at `t_s` (not yet lost).
+fn flying(cfg: &UavConfig, t_s: f64) -> bool {
+    cfg.lost_at_s.is_none_or(|l| t_s < l)
+}
+
+/// A UAV's first sample when it is lost before its first record (a team member with
+/// `lost_at_s = 0`): where it started.
+fn frozen(u: &UavRun<'_>) -> UavSample {
+    UavSample {
+        pos: u.state.pos,
+        heading_rad: u.state.heading_rad,
+        speed_m_s: u.state.speed_m_s,
+        range_m: 0.0,
+        in_fov: false,
+        detected: false,
+        cmd_heading_rad: u.state.heading_rad,
+        cmd_speed_m_s: u.state.speed_m_s,
+        feasible: true,
+        reference_pos: u.state.pos,
+        track: None,
+        avoiding: false,
+        mode: Default::default(),
+        team: Some(TeamSample {
+            phase_deg: 0.0,
+            circle_m: u.cfg.standoff_radius_m,
+            alive: false,
+        }),
+    }
+}
+
+/// Sensing and steering of one UAV at sample `k`: the look, the predictor's update and
+/// plan, and where it steers (into `u.now`).
+fn sense(
+    u: &mut UavRun<'_>,
+    scenario: &Scenario,
+    k: u64,
+    t_s: f64,
+    plan_now: bool,
+    truth: standoff_targets::TargetState,
+) {
+    let sim = &scenario.sim;
+    let wind_vel = scenario.wind_vel;
+    let range_m = (u.state.pos - truth.pos).length();
+    let (steer, detected, track, team_ref) = match u.tracker.as_mut() {
+        None => {
+            let pd = u.cfg.detection_probability;
+            let in_fov = range_m <= u.cfg.fov_radius_m;
+            let detected = in_fov && (pd >= 1.0 || u.rng.random::<f64>() < pd);
+            let (pos, vel) = match (u.cond.as_mut(), scenario.conditions.as_ref()) {
+                (Some(r), Some(c)) => r.target(c, t_s, truth.pos, truth.vel),
+                _ => (truth.pos, truth.vel),
+            };
+            (Steer::Orbit { pos, vel }, detected, None, (pos, vel))
+        }
+        Some(tracker) => {
+            let detected = tracker.look(k, sim.dt_s, u.state.pos, truth.pos, &mut u.rng);
+            if plan_now {
+                tracker.plan(&u.state, &u.cfg.limits, wind_vel, &mut u.rng);
+            }
+            let steer = tracker.steer(&u.state, &u.cfg.limits, wind_vel);
+            let est = tracker.estimate();
+            let searching = matches!(steer, Steer::FlyTo(_) | Steer::Chase(_));
+            u.acc.tracked((est.mean - truth.pos).length(), searching);
+            let track = TrackSample {
+                estimate_pos: est.mean,
+                estimate_vel: est.mean_vel,
+                spread_m: est.spread_m,
+                destination: tracker.destination(),
+                searching,
+                modes: tracker.mode_report(),
+            };
+            let team_ref = match steer {
+                Steer::Orbit { pos, vel } => (pos, vel),
+                _ => (est.mean, est.mean_vel),
+            };
+            (steer, detected, Some(track), team_ref)
+        }
+    };
+    // The wind the law is given (the estimate, with [conditions]). L1 uses no wind
+    // estimate, only the ground velocity (GPS's, the truth): it gets the true wind.
+    u.now.law_wind = match (u.cond.as_mut(), scenario.conditions.as_ref()) {
+        (Some(r), Some(c)) if u.cfg.law != LawKind::L1 => r.law_wind(c, wind_vel),
+        _ => wind_vel,
+    };
+    u.now.steer = steer;
+    u.now.detected = detected;
+    u.now.track = track;
+    u.now.range_m = range_m;
+    u.now.team_ref = team_ref;
+}
+
+/// The command of one UAV (into `u.now`): its law (about the circle and at the airspeed
+/// its team asks for, if any) or its obstacle plan, then the obstacle guard.
+fn command(u: &mut UavRun<'_>, scenario: &Scenario, t_s: f64, plan_now: bool, dt_s: f64) {
+    let wind_vel = scenario.wind_vel;
+    let steer = u.now.steer;
+    let law_wind = u.now.law_wind;
+    let modulated;
+    let law = match u.now.shape {
+        Some(s) if s.radius_m != u.cfg.standoff_radius_m => {
+            modulated = Law::new(u.cfg, s.radius_m);
+            &modulated
+        }
+        _ => &u.law,
+    };
+    let airspeed = u.now.shape.and_then(|s| s.airspeed_m_s);
+    let mut avoiding = false;
+    let (cmd, reference_pos) = match (u.avoider.as_mut(), scenario.obstacles.as_ref()) {
+        (Some(av), Some(obstacles)) => {
+            if plan_now {
+                av.replan(obstacles, t_s, u.state.pos, aim(steer, u.cfg));
+            }
+            match (av.course(u.state.pos), av.goal()) {
+                (Some(dir), Some(goal)) => {
+                    avoiding = true;
+                    (follow_ground(dir, u.cfg, u.state, wind_vel, dt_s), goal)
+                }
+                _ => steered_command(law, steer, u.cfg, u.state, law_wind, dt_s, airspeed),
+            }
+        }
+        _ => steered_command(law, steer, u.cfg, u.state, law_wind, dt_s, airspeed),
+    };
+    // Last: the guard keeps a verified escape from the no-fly zones, whatever the
+    // command above.
+    let cmd = match (u.guard.as_mut(), scenario.obstacles.as_ref()) {
+        (Some(guard), Some(obstacles)) => {
+            let (cmd, overridden) = guard.filter(&obstacles.field, t_s, u.state, cmd);
+            avoiding |= overridden;
+            cmd
+        }
+        _ => cmd,
+    };
+    u.now.cmd = cmd;
+    u.now.reference_pos = reference_pos;
+    u.now.avoiding = avoiding;
+}
+
+/// One step of one UAV with its command of this sample, and its clearance of the
+/// obstacles.
+fn step(u: &mut UavRun<'_>, scenario: &Scenario, t_s: f64, dt_s: f64) {
+    let wind_vel = scenario.wind_vel;
+    let cmd = u.now.cmd;
+    let before = u.state.pos;
+    match (u.cond.as_mut(), scenario.conditions.as_ref()) {
+        (Some(r), Some(c)) => {
+            r.step(c, &mut u.state, &cmd, &u.cfg.limits, wind_vel, dt_s);
+        }
+        _ => u.state.step(&cmd, &u.cfg.limits, wind_vel, dt_s),
+    }
+    u.acc.moved((u.state.pos - before).length());
+    if let Some(obstacles) = scenario.obstacles.as_ref() {
+        // Against the obstacles known when the segment starts.
+        let c = obstacles
+            .field
+            .segment_clearance_m(before, u.state.pos, t_s);
+        u.acc.clearance(c);
+        if c.is_finite() && u.worst_clearance.is_none_or(|(w, _)| c < w) {
+            u.worst_clearance = Some((c, t_s));
+        }
+    }
 }
 
 /// The command for a UAV with a predictor: its law about the estimate at the nominal speed,
@@ -314,13 +544,16 @@ fn steered_command(
     mut uav: standoff_guidance::UavState,
     wind_vel: DVec2,
     dt_s: f64,
+    team_airspeed_m_s: Option<f64>,
 ) -> (GuidanceCommand, DVec2) {
     match steer {
         Steer::Orbit { pos, vel } => {
             // The paper's laws keep the speed they are given: give them the nominal one (a
-            // fly-to may have sped the UAV up). tlvfg-plus and npfg schedule their own
-            // airspeed.
-            if !cfg.law.schedules_airspeed() {
+            // fly-to may have sped the UAV up), or the one the team asks for. tlvfg-plus
+            // and npfg schedule their own airspeed, which the team's replaces.
+            if let Some(v) = team_airspeed_m_s {
+                uav.speed_m_s = v;
+            } else if !cfg.law.schedules_airspeed() {
                 uav.speed_m_s = cfg.start.speed_m_s;
             }
             let input = GuidanceInput {
@@ -331,7 +564,11 @@ fn steered_command(
                 limits: cfg.limits,
                 dt_s,
             };
-            (law.command(&input), pos)
+            let mut cmd = law.command(&input);
+            if let Some(v) = team_airspeed_m_s {
+                cmd.speed_m_s = v;
+            }
+            (cmd, pos)
         }
         Steer::FlyTo(dest) | Steer::Chase(dest) => {
             uav.speed_m_s = match steer {
@@ -490,7 +727,12 @@ fn uav_flags(u: &UavRun<'_>) -> Vec<Flag> {
 
 /// The summary and plot data of a finished run: the validation warnings, then each UAV's
 /// fallback sentence.
-fn finish(scenario: &Scenario, uavs: &[UavRun<'_>], trajectory: Trajectory) -> RunResult {
+fn finish(
+    scenario: &Scenario,
+    uavs: &[UavRun<'_>],
+    trajectory: Trajectory,
+    team: Option<crate::team::metrics::TeamSummary>,
+) -> RunResult {
     let mut warnings = scenario.warnings.clone();
     warnings.extend(
         uavs.iter()
@@ -525,6 +767,7 @@ fn finish(scenario: &Scenario, uavs: &[UavRun<'_>], trajectory: Trajectory) -> R
         warnings,
         metrics: (uav_summaries.len() == 1).then(|| uav_summaries[0].metrics.clone()),
         uavs: uav_summaries,
+        team,
     };
     let target_end = trajectory.last().map_or(DVec2::ZERO, |s| s.target_pos);
     let plot = PlotData {

@@ -173,6 +173,8 @@ pub struct UavConfig {
     pub detection_probability: f64,
     /// Standard deviation of the measured target position per axis (m), >= 0.
     pub measurement_noise_std_m: f64,
+    /// With `[team]`: the time this UAV stops flying and talking (s), key `lost_at_s`.
+    pub lost_at_s: Option<f64>,
     /// Doubtful conditions found at validation.
     pub flags: Vec<Flag>,
 }
@@ -448,6 +450,7 @@ pub struct Scenario {
     pub(crate) predictor: Option<Prediction>,
     pub(crate) obstacles: Option<ObstacleSettings>,
     pub(crate) conditions: Option<crate::conditions::Conditions>,
+    pub(crate) team: Option<crate::team::TeamSettings>,
     pub(crate) sweep: Option<toml::Table>,
 }
 
@@ -501,6 +504,11 @@ impl Scenario {
     /// sensor), if the file has the section.
     pub fn conditions(&self) -> Option<&crate::conditions::Conditions> {
         self.conditions.as_ref()
+    }
+
+    /// The team of `[team]`, if the file has the section.
+    pub fn team(&self) -> Option<&crate::team::TeamSettings> {
+        self.team.as_ref()
     }
 
     /// The raw `[sweep]` table (for `standoff sweep`), if the file has one.

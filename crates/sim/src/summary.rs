@@ -26,8 +26,8 @@ pub struct UavSummary {
 ///
 /// JSON shape: `name`, `steps`, `duration_s`, `dt_s`, `seed`, `target_model`, `flags` (all
 /// UAVs' flags, sorted, no repeats), `warnings`, then `metrics` (only when the scenario has
-/// exactly one UAV: the same object as `uavs[0].metrics`) and `uavs` (always: one
-/// [`UavSummary`] per UAV, scenario order).
+/// exactly one UAV: the same object as `uavs[0].metrics`), `uavs` (always: one
+/// [`UavSummary`] per UAV, scenario order) and `team` (only with `[team]`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[non_exhaustive]
 pub struct Summary {
@@ -52,6 +52,9 @@ pub struct Summary {
     pub metrics: Option<Metrics>,
     /// Every UAV.
     pub uavs: Vec<UavSummary>,
+    /// With `[team]`: the team's metrics.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub team: Option<crate::team::metrics::TeamSummary>,
 }
 
 /// The summary as pretty-printed JSON with a final newline.

@@ -29,6 +29,18 @@ pub struct TrackSample {
     pub searching: bool,
 }
 
+/// A team member at one sample (scenarios with `[team]`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub struct TeamSample {
+    /// Phase about the true target in the direction of flight (deg, in (-180, 180]).
+    pub phase_deg: f64,
+    /// Radius of the circle the UAV's coordination asked it to fly (m).
+    pub circle_m: f64,
+    /// Still flying (false from its `lost_at_s` on; the sample then repeats its last one).
+    pub alive: bool,
+}
+
 /// One UAV at one sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
@@ -62,6 +74,8 @@ pub struct UavSample {
     pub avoiding: bool,
     /// What the law reported doing ([`GuidanceMode::Nominal`] for the paper's laws).
     pub mode: GuidanceMode,
+    /// With `[team]`: the phase, the circle flown, alive.
+    pub team: Option<TeamSample>,
 }
 
 /// One sample of a run: the time, the target and every UAV (a view into a [`Trajectory`]).
@@ -257,6 +271,7 @@ pub fn trajectory_csv(result: &RunResult) -> String {
     });
     let obstacles = !result.plot.obstacles.is_empty();
     let modes = result.summary.uavs.iter().any(|u| u.law == "tlvfg-plus");
+    let team = result.summary.team.is_some();
     let mut out = String::with_capacity(64 + result.trajectory.len() * (48 + 110 * n_uavs));
     out.push_str("t_s,target_x_m,target_y_m,target_vx_m_s,target_vy_m_s");
     for i in 0..n_uavs {
@@ -295,6 +310,9 @@ pub fn trajectory_csv(result: &RunResult) -> String {
         }
         if modes {
             let _ = write!(out, ",uav{i}_mode");
+        }
+        if team {
+            let _ = write!(out, ",uav{i}_phase_deg,uav{i}_circle_m,uav{i}_alive");
         }
     }
     out.push('\n');
@@ -361,6 +379,18 @@ pub fn trajectory_csv(result: &RunResult) -> String {
                 out.push(',');
                 out.push_str(u.mode.key());
             }
+            if team {
+                let ts = u.team;
+                for v in [ts.map(|t| t.phase_deg), ts.map(|t| t.circle_m)] {
+                    out.push(',');
+                    num(&mut out, v.unwrap_or(f64::NAN));
+                }
+                out.push_str(if ts.is_some_and(|t| t.alive) {
+                    ",1"
+                } else {
+                    ",0"
+                });
+            }
         }
         out.push('\n');
     }
@@ -399,6 +429,7 @@ mod tests {
             track: None,
             avoiding: false,
             mode: GuidanceMode::Nominal,
+            team: None,
         }
     }
 

@@ -12,6 +12,7 @@ mod fields;
 mod prop3;
 mod scenarios;
 mod sims;
+mod team;
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -117,6 +118,12 @@ pub const FIGURES: &[Figure] = &[
         id: "fig15",
         about: "obstacle avoidance",
         make: scenarios::fig15,
+        runs_scenarios: true,
+    },
+    Figure {
+        id: "team",
+        about: "a team of four in a 5 m/s wind: tracks and phase gaps, phase law against DCF",
+        make: team::team,
         runs_scenarios: true,
     },
 ];

@@ -10,6 +10,7 @@ mod conditions;
 mod obstacles;
 mod predictor;
 mod target;
+mod team;
 mod uav;
 
 use std::fs;
@@ -375,6 +376,17 @@ impl Checker<'_> {
                 .obstacles(list, avoidance, uavs.as_deref(), target_spec)
                 .map(Some),
         };
+        let team = match file.team {
+            None => {
+                if let Some(u) = uavs.as_deref() {
+                    self.lost_without_team(u);
+                }
+                Some(None)
+            }
+            Some(t) => self
+                .team(t, &root.key("team"), uavs.as_deref(), sim.as_ref(), with.0)
+                .map(Some),
+        };
         Some(Scenario {
             name: name?,
             warnings: Vec::new(),
@@ -388,6 +400,7 @@ impl Checker<'_> {
             predictor: predictor?,
             obstacles: obstacles?,
             conditions: conditions?,
+            team: team?,
             sweep: file.sweep,
         })
     }

@@ -194,6 +194,12 @@ impl Checker<'_> {
             Rule::NonNegative,
             1.0,
         );
+        let lost_at_s = match u.lost_at_s {
+            None => Some(None),
+            Some(v) => self
+                .check(v, &p.key("lost_at_s"), Rule::NonNegative)
+                .map(Some),
+        };
         let limits = UavLimits {
             speed_min_m_s: speed_min?,
             speed_max_m_s: speed_max?,
@@ -256,6 +262,7 @@ impl Checker<'_> {
             fov_radius_m: fov?,
             detection_probability: pd?,
             measurement_noise_std_m: noise?,
+            lost_at_s: lost_at_s?,
             flags,
         })
     }

@@ -32,3 +32,30 @@ pub fn errors(text: &str) -> Vec<String> {
         }
     }
 }
+
+/// The repository's root.
+pub fn root() -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// Rewrites (with STANDOFF_UPDATE_RESULTS=1) or checks block `key` of docs/results.md.
+pub fn check_block(key: &str, table: &str) {
+    let path = root().join("docs/results.md");
+    let mut doc = std::fs::read_to_string(&path).unwrap();
+    let (begin, end) = (
+        format!("<!-- measured:{key} -->\n"),
+        format!("<!-- /measured:{key} -->"),
+    );
+    let (b, e) = (
+        doc.find(&begin).unwrap() + begin.len(),
+        doc.find(&end).unwrap(),
+    );
+    if doc[b..e] != *table {
+        assert!(
+            std::env::var_os("STANDOFF_UPDATE_RESULTS").is_some(),
+            "docs/results.md block {key} differs from the measured values:\n{table}"
+        );
+        doc.replace_range(b..e, table);
+        std::fs::write(&path, doc).unwrap();
+    }
+}

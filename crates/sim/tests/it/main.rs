@@ -12,4 +12,5 @@ mod record;
 mod road_search;
 mod scenarios;
 mod sweep;
+mod team;
 mod validation;

@@ -238,29 +238,7 @@ fn kouvola_search_keeps_the_target_in_wind_and_with_misses() {
         }
     }
     assert!(failures.is_empty(), "{failures:#?}\n{table}");
-    check_block("road-search", &table);
-}
-
-/// Rewrites (with STANDOFF_UPDATE_RESULTS=1) or checks block `key` of docs/results.md.
-fn check_block(key: &str, table: &str) {
-    let path = root().join("docs/results.md");
-    let mut doc = fs::read_to_string(&path).unwrap();
-    let (begin, end) = (
-        format!("<!-- measured:{key} -->\n"),
-        format!("<!-- /measured:{key} -->"),
-    );
-    let (b, e) = (
-        doc.find(&begin).unwrap() + begin.len(),
-        doc.find(&end).unwrap(),
-    );
-    if doc[b..e] != *table {
-        assert!(
-            std::env::var_os("STANDOFF_UPDATE_RESULTS").is_some(),
-            "docs/results.md block {key} differs from the measured values:\n{table}"
-        );
-        doc.replace_range(b..e, table);
-        fs::write(&path, doc).unwrap();
-    }
+    crate::common::check_block("road-search", &table);
 }
 
 /// A random case on the road scenario `file`: the target starts anywhere on the map, the UAV

@@ -1,0 +1,66 @@
+//! The guidance law a UAV flies, as a value: every law of the simulator at any radius.
+//!
+//! A team's coordination may ask a UAV to fly another circle than its standoff circle
+//! (eq. T4-T5); the laws are small values, so the law for that radius is made at the sample,
+//! without allocation.
+
+use glam::DVec2;
+use standoff_guidance::{
+    GuidanceCommand, GuidanceInput, GuidanceLaw, L1, Lvfg, Npfg, TPlusLvfg, TlvfgPlus, Tvfg,
+};
+
+use crate::scenario::{LawKind, UavConfig};
+
+/// One of the simulator's laws.
+#[derive(Debug, Clone)]
+pub(crate) enum Law {
+    Lvfg(Lvfg),
+    Tvfg(Tvfg),
+    TLvfg(TPlusLvfg),
+    TLvfgPlus(TlvfgPlus),
+    Npfg(Npfg),
+    L1(L1),
+}
+
+impl Law {
+    /// `cfg`'s law about a circle of `radius_m` (its standoff radius unless a team asks
+    /// for another).
+    pub fn new(cfg: &UavConfig, radius_m: f64) -> Self {
+        let dir = cfg.direction;
+        match cfg.law {
+            LawKind::Lvfg => Self::Lvfg(Lvfg::new(radius_m, dir)),
+            LawKind::Tvfg => Self::Tvfg(Tvfg::new(radius_m, dir)),
+            LawKind::TLvfg => Self::TLvfg(TPlusLvfg::new(radius_m, dir)),
+            LawKind::TLvfgPlus => Self::TLvfgPlus(
+                TlvfgPlus::new(radius_m, dir).with_infeasible_orbit(cfg.infeasible_orbit),
+            ),
+            LawKind::Npfg => Self::Npfg(Npfg::new(radius_m, dir, cfg.start.speed_m_s)),
+            LawKind::L1 => Self::L1(L1::new(radius_m, dir)),
+        }
+    }
+
+    fn inner(&self) -> &dyn GuidanceLaw {
+        match self {
+            Self::Lvfg(l) => l,
+            Self::Tvfg(l) => l,
+            Self::TLvfg(l) => l,
+            Self::TLvfgPlus(l) => l,
+            Self::Npfg(l) => l,
+            Self::L1(l) => l,
+        }
+    }
+}
+
+impl GuidanceLaw for Law {
+    fn field(&self, rel_pos: DVec2) -> DVec2 {
+        self.inner().field(rel_pos)
+    }
+
+    fn command(&self, input: &GuidanceInput) -> GuidanceCommand {
+        self.inner().command(input)
+    }
+
+    fn radius_m(&self) -> f64 {
+        self.inner().radius_m()
+    }
+}

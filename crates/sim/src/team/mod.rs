@@ -1,0 +1,322 @@
+//! Teams of UAVs on one target (`[team]`): spacing on the standoff circle, the link, the
+//! give-way rule and the team's metrics.
+//!
+//! Each sample of a team run (`crate::run`): every member still flying measures its phase
+//! about its reference (the target, or its estimate with `[predictor]`) and broadcasts it
+//! over the [`link`]; each member's coordination law (eq. T2-T5, [`phase`]) turns what
+//! reached it (its neighbours' reports, extrapolated to now) into the airspeed and the
+//! circle its own guidance law flies; the [`separation`] rule then has later members give
+//! way to earlier ones; the [`metrics`] measure the true phases.
+
+pub(crate) mod link;
+pub(crate) mod metrics;
+pub(crate) mod phase;
+pub(crate) mod separation;
+pub(crate) mod settings;
+
+use core::f64::consts::TAU;
+
+use glam::DVec2;
+use rand_pcg::Pcg64;
+use standoff_guidance::{GuidanceCommand, UavState};
+
+use crate::keyed::Keyed;
+use crate::scenario::UavConfig;
+use link::{Link, Report, ahead_of, behind_of};
+use metrics::{TeamLoss, TeamMetricsAcc, TeamSummary};
+use phase::{GapErrors, Shape, Situation};
+use separation::{Member, Motion};
+pub use settings::{Coordination, LinkSettings, Neighbours, Spacing, TeamSettings};
+
+/// The random stream of the link (`Pcg64::new(seed, LINK_STREAM)`): apart from the
+/// target's and every UAV's (`2 i + 1`).
+const LINK_STREAM: u128 = 1 << 100;
+
+/// A member's own measurement at a sample, about its reference.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Own {
+    /// Phase (rad, eq. T1).
+    pub phase_rad: f64,
+    /// Angular rate (rad/s).
+    pub phase_rate_rad_s: f64,
+    /// Position (m).
+    pub pos: DVec2,
+}
+
+/// A team during a run.
+#[derive(Debug, Clone)]
+pub(crate) struct TeamRun {
+    settings: TeamSettings,
+    n: usize,
+    link: Link,
+    acc: TeamMetricsAcc,
+    /// Wanted offsets behind member 0 (rad), for [`Spacing::Offsets`].
+    offsets_rad: Option<Vec<f64>>,
+    /// When each member stops flying (s).
+    lost_at_s: Vec<Option<f64>>,
+    /// Scratch: the reports of this sample, the members for the give-way rule, the
+    /// predicted motions, the true gap errors.
+    reports: Vec<Option<Report>>,
+    members: Vec<Member>,
+    motions: Vec<Motion>,
+    errors: Vec<f64>,
+    /// Lost members whose re-spacing is measured: (member, lost at).
+    losses: Vec<(usize, f64)>,
+    /// The first lock time seen after each loss (s).
+    lock_after_loss: Vec<Option<f64>>,
+}
+
+impl TeamRun {
+    /// The team of `uavs` (all of a scenario's, 2 to 64) for a run with `seed`.
+    pub fn new(settings: &TeamSettings, uavs: &[UavConfig], seed: u64) -> Self {
+        let n = uavs.len();
+        let rng = Pcg64::new(u128::from(seed), LINK_STREAM);
+        let offsets_rad = match &settings.spacing {
+            Spacing::Even => None,
+            Spacing::Offsets(o) => Some(o.clone()),
+        };
+        let mut losses: Vec<(usize, f64)> = uavs
+            .iter()
+            .enumerate()
+            .filter_map(|(i, u)| u.lost_at_s.map(|t| (i, t)))
+            .collect();
+        losses.sort_by(|a, b| a.1.total_cmp(&b.1));
+        Self {
+            n,
+            link: Link::new(settings.link, settings.neighbours, n, rng),
+            acc: TeamMetricsAcc::new(0.0),
+            offsets_rad,
+            lost_at_s: uavs.iter().map(|u| u.lost_at_s).collect(),
+            reports: vec![None; n],
+            members: Vec::with_capacity(n),
+            motions: Vec::with_capacity(n),
+            errors: Vec::with_capacity(n),
+            lock_after_loss: vec![None; losses.len()],
+            losses,
+            settings: settings.clone(),
+        }
+    }
+
+    /// Sets the start of the steady-state window (s).
+    pub fn with_steady_state_from(mut self, from_s: f64) -> Self {
+        self.acc = TeamMetricsAcc::new(from_s);
+        self
+    }
+
+    /// Member `i` still flies at `t_s`.
+    pub fn alive(&self, i: usize, t_s: f64) -> bool {
+        self.lost_at_s[i].is_none_or(|l| t_s < l)
+    }
+
+    /// The link's exchange at `t_s`: `own[i]` is member `i`'s measurement (`None` once it no
+    /// longer flies).
+    pub fn exchange(&mut self, t_s: f64, own: impl Iterator<Item = Option<Own>>) {
+        for (slot, o) in self.reports.iter_mut().zip(own) {
+            *slot = o.map(|o| Report {
+                t_s,
+                phase_rad: o.phase_rad,
+                phase_rate_rad_s: o.phase_rate_rad_s,
+                pos: o.pos,
+                lost: 0,
+            });
+        }
+        self.link.exchange(t_s, &self.reports);
+    }
+
+    /// The wanted gap from member `behind` forward to member `ahead` (rad), with `lost`
+    /// members left out.
+    fn wanted_gap_rad(&self, ahead: usize, behind: usize, lost: u64) -> f64 {
+        match &self.offsets_rad {
+            Some(o) => phase::gap_rad(-o[ahead], -o[behind]).max(1e-9),
+            None => {
+                let flying = self.n - lost.count_ones() as usize;
+                TAU / flying.max(1) as f64
+            }
+        }
+    }
+
+    /// Member `i`'s gap errors from what reached it: its phase `phase_rad` now against its
+    /// neighbours' reports extrapolated to `t_s`. With even spacing the neighbours are the
+    /// nearest ahead and behind in phase among those it listens to; with offsets, the
+    /// nearest ahead and behind in the scenario's order.
+    fn gap_errors(&self, i: usize, t_s: f64, phase_rad: f64) -> GapErrors {
+        let lost = self.link.lost_known_by(i);
+        let theirs = |j: usize| self.link.report(i, j).map(|r| r.phase_at(t_s));
+        if self.offsets_rad.is_none() {
+            let wanted = self.wanted_gap_rad(0, 0, lost);
+            // Forward gaps to every neighbour heard of: the smallest is the gap ahead, the
+            // largest closes the circle behind.
+            let mut ahead: Option<f64> = None;
+            let mut behind: Option<f64> = None;
+            for &j in self.link.listens(i) {
+                if let Some(p) = theirs(j) {
+                    let g = phase::gap_rad(p, phase_rad);
+                    ahead = Some(ahead.map_or(g, |a| a.min(g)));
+                    behind = Some(behind.map_or(g, |b| b.max(g)));
+                }
+            }
+            return GapErrors {
+                ahead_rad: ahead.map(|g| g - wanted),
+                behind_rad: behind.map(|g| (TAU - g) - wanted),
+            };
+        }
+        let err = |j: Option<usize>, ahead_side: bool| {
+            let j = j?;
+            let p = theirs(j)?;
+            Some(if ahead_side {
+                phase::gap_rad(p, phase_rad) - self.wanted_gap_rad(j, i, lost)
+            } else {
+                phase::gap_rad(phase_rad, p) - self.wanted_gap_rad(i, j, lost)
+            })
+        };
+        GapErrors {
+            ahead_rad: err(ahead_of(i, self.n, lost), true),
+            behind_rad: err(behind_of(i, self.n, lost), false),
+        }
+    }
+
+    /// What member `i`'s coordination law asks at `t_s` ([`Shape`]), in situation `s`;
+    /// `None` with [`Coordination::None`].
+    pub fn shape(&self, i: usize, t_s: f64, s: &Situation) -> Option<Shape> {
+        let phase_rad = phase::phase_rad(s.rel_pos, s.sign);
+        match self.settings.coordination {
+            Coordination::None => None,
+            Coordination::Phase => Some(phase::phase_law(
+                s,
+                self.gap_errors(i, t_s, phase_rad),
+                self.settings.phase_gain_1_s,
+            )),
+            Coordination::Dcf => Some(phase::dcf(
+                s,
+                self.gap_errors(i, t_s, phase_rad),
+                self.settings.dcf_gain_m_rad,
+            )),
+        }
+    }
+
+    /// The give-way rule over this sample's commands (`states[i]`, `cmds[i]` per member);
+    /// nothing with [`Coordination::None`]. Returns how many gave way.
+    pub fn separate(
+        &mut self,
+        t_s: f64,
+        states: impl Iterator<Item = (UavState, standoff_guidance::UavLimits)>,
+        cmds: &mut [GuidanceCommand],
+        wind_vel: DVec2,
+        dt_s: f64,
+    ) -> usize {
+        if self.settings.coordination == Coordination::None {
+            return 0;
+        }
+        self.members.clear();
+        for (i, (state, limits)) in states.enumerate() {
+            let alive = self.alive(i, t_s);
+            self.members.push(Member {
+                state,
+                limits,
+                alive,
+            });
+        }
+        separation::give_way(
+            &self.members,
+            cmds,
+            wind_vel,
+            dt_s,
+            self.settings.min_separation_m,
+            &mut self.motions,
+        )
+    }
+
+    /// The metrics of sample `t_s`: the true phases `true_phase_rad[i]` of the members
+    /// (about the true target), how many see the target, how many gave way. With even
+    /// spacing the gaps are those between members adjacent in phase; with offsets, between
+    /// members adjacent in the scenario's order.
+    pub fn measure(&mut self, t_s: f64, true_phase_rad: &[f64], in_view: usize, gave_way: usize) {
+        let lost = (0..self.n)
+            .filter(|&i| !self.alive(i, t_s))
+            .fold(0u64, |m, i| m | (1 << i));
+        let mut errors = std::mem::take(&mut self.errors);
+        errors.clear();
+        let flying = self.n - lost.count_ones() as usize;
+        if flying >= 2 {
+            if self.offsets_rad.is_none() {
+                let wanted = TAU / flying as f64;
+                errors.extend(
+                    (0..self.n)
+                        .filter(|&i| lost & (1 << i) == 0)
+                        .map(|i| true_phase_rad[i].rem_euclid(TAU)),
+                );
+                errors.sort_by(f64::total_cmp);
+                let first = errors[0];
+                for k in 0..flying {
+                    let next = if k + 1 < flying {
+                        errors[k + 1]
+                    } else {
+                        first + TAU
+                    };
+                    errors[k] = next - errors[k] - wanted;
+                }
+            } else {
+                for i in (0..self.n).filter(|&i| lost & (1 << i) == 0) {
+                    if let Some(ahead) = ahead_of(i, self.n, lost) {
+                        let g = phase::gap_rad(true_phase_rad[ahead], true_phase_rad[i]);
+                        let e = g - self.wanted_gap_rad(ahead, i, lost);
+                        // A gap of almost a full turn is a member just ahead of its leader.
+                        errors.push(if e > 0.5 * TAU { e - TAU } else { e });
+                    }
+                }
+            }
+        }
+        self.acc.sample(t_s, &errors, in_view, gave_way);
+        self.errors = errors;
+        let lock = self.acc.lock_time_s();
+        for (k, &(_, lost_at)) in self.losses.iter().enumerate() {
+            self.lock_after_loss[k] = lock.filter(|&l| l >= lost_at);
+        }
+    }
+
+    /// The distance between two members during a step, from `a0`/`b0` to `a1`/`b1` (m).
+    pub fn step_separation(&mut self, a0: DVec2, a1: DVec2, b0: DVec2, b1: DVec2, dt_s: f64) {
+        let m = |p0: DVec2, p1: DVec2| Motion {
+            pos: p0,
+            vel: if dt_s > 0.0 {
+                (p1 - p0) / dt_s
+            } else {
+                DVec2::ZERO
+            },
+        };
+        self.acc
+            .separation(separation::closest_approach_m(m(a0, a1), m(b0, b1), dt_s));
+    }
+
+    /// The team's summary.
+    pub fn finish(&self, uavs: &[UavConfig]) -> TeamSummary {
+        let losses = self
+            .losses
+            .iter()
+            .zip(&self.lock_after_loss)
+            .map(|(&(i, lost_at_s), &respaced)| TeamLoss {
+                uav: uavs[i].name.clone(),
+                lost_at_s,
+                noticed_at_s: self.link.noticed_s(i),
+                respaced_at_s: respaced,
+            })
+            .collect();
+        self.acc
+            .finish(self.settings.coordination.key(), self.link.counts(), losses)
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use standoff_guidance::UavLimits;
+
+    /// The team scenarios' UAV: 10-20 m/s, 30 deg/s.
+    pub(crate) fn band_10_20() -> UavLimits {
+        UavLimits {
+            speed_min_m_s: 10.0,
+            speed_max_m_s: 20.0,
+            turn_rate_max_rad_s: 30f64.to_radians(),
+            min_turn_radius_m: None,
+        }
+    }
+}

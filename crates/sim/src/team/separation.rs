@@ -1,0 +1,228 @@
+//! Separation between team members: who gives way, and how.
+//!
+//! The rule (`docs/scenario-format.md`, `[team]`): members decide in the scenario's order,
+//! and a member gives way to every member before it. Each member's command is predicted as
+//! the unicycle flies it (turn toward the command by at most the turn limit, then straight
+//! at the commanded airspeed, with the wind) and extrapolated in a straight line over a
+//! look-ahead of [`LOOK_AHEAD_S`] (at least one step). When that path comes closer than the
+//! minimum separation plus [`BUFFER_M`] to the final path of a member before it, the member
+//! flies instead the candidate (its command, straight on, or a turn of half or all of its
+//! turn limit either way, each at the commanded, minimum or maximum airspeed) that keeps
+//! that distance over the look-ahead with the least change; when none does, the one that
+//! keeps it over the next step with the most distance over the look-ahead; else the one
+//! with the most distance over the next step.
+
+use glam::DVec2;
+use standoff_geometry::wrap_angle;
+use standoff_guidance::{GuidanceCommand, UavLimits, UavState};
+
+/// How far ahead conflicts are looked for (s; at least one step).
+pub(crate) const LOOK_AHEAD_S: f64 = 3.0;
+
+/// Extra distance kept above the minimum separation (m).
+pub(crate) const BUFFER_M: f64 = 2.0;
+
+/// One member as the give-way rule sees it.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Member {
+    /// State at this sample.
+    pub state: UavState,
+    /// Its limits.
+    pub limits: UavLimits,
+    /// Still flying.
+    pub alive: bool,
+}
+
+/// A straight motion `pos + t vel`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Motion {
+    /// Position at `t = 0` (m).
+    pub pos: DVec2,
+    /// Ground velocity (m/s).
+    pub vel: DVec2,
+}
+
+/// The smallest distance between two straight motions over `t` in `[0, horizon_s]` (m).
+pub(crate) fn closest_approach_m(a: Motion, b: Motion, horizon_s: f64) -> f64 {
+    let d = b.pos - a.pos;
+    let v = b.vel - a.vel;
+    let v2 = v.length_squared();
+    let t = if v2 > 0.0 {
+        (-d.dot(v) / v2).max(0.0).min(horizon_s.max(0.0))
+    } else {
+        0.0
+    };
+    (d + t * v).length()
+}
+
+/// The motion of `state` flying `cmd` for a step of `dt_s` in `wind_vel` (the unicycle
+/// step of `UavState::step`), extrapolated straight on.
+pub(crate) fn predicted(
+    state: UavState,
+    cmd: &GuidanceCommand,
+    limits: &UavLimits,
+    wind_vel: DVec2,
+    dt_s: f64,
+) -> Motion {
+    let mut next = state;
+    next.step(cmd, limits, wind_vel, dt_s);
+    Motion {
+        pos: state.pos,
+        vel: if dt_s > 0.0 {
+            (next.pos - state.pos) / dt_s
+        } else {
+            DVec2::ZERO
+        },
+    }
+}
+
+/// Applies the give-way rule to `cmds` (one per member, in scenario order) and returns how
+/// many members gave way. Members that no longer fly are ignored.
+pub(crate) fn give_way(
+    members: &[Member],
+    cmds: &mut [GuidanceCommand],
+    wind_vel: DVec2,
+    dt_s: f64,
+    min_separation_m: f64,
+    motions: &mut Vec<Motion>,
+) -> usize {
+    let horizon_s = LOOK_AHEAD_S.max(dt_s);
+    let keep_m = min_separation_m + BUFFER_M;
+    let mut gave_way = 0;
+    motions.clear();
+    for (i, m) in members.iter().enumerate() {
+        let mine = predicted(m.state, &cmds[i], &m.limits, wind_vel, dt_s);
+        let clearance = |motion: Motion, before: &[Motion], horizon_s: f64| {
+            before
+                .iter()
+                .zip(members)
+                .filter(|(_, o)| o.alive)
+                .map(|(o, _)| closest_approach_m(motion, *o, horizon_s))
+                .fold(f64::INFINITY, f64::min)
+        };
+        if !m.alive || clearance(mine, motions, horizon_s) >= keep_m {
+            motions.push(mine);
+            continue;
+        }
+        let cmd = cmds[i];
+        let w = m
+            .limits
+            .turn_rate_limit_rad_s(m.limits.clamp_speed(cmd.speed_m_s))
+            * dt_s;
+        let h = m.state.heading_rad;
+        let headings = [cmd.heading_rad, h, h + 0.5 * w, h - 0.5 * w, h + w, h - w];
+        let speeds = [
+            cmd.speed_m_s,
+            m.limits.speed_min_m_s,
+            m.limits.speed_max_m_s,
+        ];
+        let mut best: Option<(f64, GuidanceCommand, Motion)> = None;
+        for (hi, &heading) in headings.iter().enumerate() {
+            for (si, &speed) in speeds.iter().enumerate() {
+                let cand = GuidanceCommand {
+                    heading_rad: wrap_angle(heading),
+                    speed_m_s: speed,
+                    ..cmd
+                };
+                let motion = predicted(m.state, &cand, &m.limits, wind_vel, dt_s);
+                // Kept over the look-ahead: the least change (candidates are in order of
+                // change); else kept over the next step: the most distance ahead; else the
+                // most distance over the next step.
+                let (c_step, c_ahead) = (
+                    clearance(motion, motions, dt_s),
+                    clearance(motion, motions, horizon_s),
+                );
+                let score = if c_ahead >= keep_m {
+                    (hi * speeds.len() + si) as f64
+                } else if c_step >= keep_m {
+                    1e9 - c_ahead.min(1e8)
+                } else {
+                    3e9 - c_step.min(1e8)
+                };
+                if best.is_none_or(|(s, _, _)| score < s) {
+                    best = Some((score, cand, motion));
+                }
+            }
+        }
+        if let Some((_, cand, motion)) = best {
+            cmds[i] = cand;
+            motions.push(motion);
+            gave_way += 1;
+        }
+    }
+    gave_way
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    use crate::team::tests::band_10_20 as limits;
+
+    #[test]
+    fn closest_approach_of_straight_motions() {
+        let a = Motion {
+            pos: DVec2::ZERO,
+            vel: DVec2::X * 10.0,
+        };
+        let b = Motion {
+            pos: DVec2::new(100.0, 5.0),
+            vel: DVec2::ZERO,
+        };
+        assert_relative_eq!(closest_approach_m(a, b, 20.0), 5.0, epsilon = 1e-12);
+        // Not within the horizon: the distance at its end.
+        assert_relative_eq!(
+            closest_approach_m(a, b, 5.0),
+            (50f64 * 50.0 + 25.0).sqrt(),
+            epsilon = 1e-12
+        );
+        // Moving apart: now.
+        let c = Motion {
+            pos: DVec2::new(-10.0, 0.0),
+            vel: DVec2::ZERO,
+        };
+        assert_relative_eq!(closest_approach_m(a, c, 5.0), 10.0, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn the_later_member_gives_way_head_on() {
+        let l = limits();
+        let members = [
+            Member {
+                state: UavState::new(DVec2::ZERO, 0.0, 14.0),
+                limits: l,
+                alive: true,
+            },
+            Member {
+                state: UavState::new(DVec2::new(60.0, 0.0), std::f64::consts::PI, 14.0),
+                limits: l,
+                alive: true,
+            },
+        ];
+        let straight = |heading_rad| GuidanceCommand {
+            heading_rad,
+            speed_m_s: 14.0,
+            feasible: true,
+            mode: Default::default(),
+        };
+        let mut cmds = [straight(0.0), straight(std::f64::consts::PI)];
+        let mut scratch = Vec::new();
+        let n = give_way(&members, &mut cmds, DVec2::ZERO, 1.0, 10.0, &mut scratch);
+        assert_eq!(n, 1);
+        assert_eq!(cmds[0], straight(0.0), "the first keeps its command");
+        assert_ne!(
+            cmds[1].heading_rad,
+            std::f64::consts::PI,
+            "the second turns away"
+        );
+        // A lost member is not in the way.
+        let mut gone = members;
+        gone[0].alive = false;
+        let mut cmds = [straight(0.0), straight(std::f64::consts::PI)];
+        assert_eq!(
+            give_way(&gone, &mut cmds, DVec2::ZERO, 1.0, 10.0, &mut scratch),
+            0
+        );
+    }
+}
