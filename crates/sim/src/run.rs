@@ -47,10 +47,12 @@ use crate::plot::{ObstacleOutline, PlotData, UavPath};
 use crate::record::Recorder;
 use crate::scenario::{Flag, LawKind, Scenario, UavConfig};
 use crate::summary::{Summary, UavSummary};
+use crate::team::link::Look;
 use crate::team::phase::{Shape, Situation, phase_rad, phase_rate_rad_s};
 use crate::team::{Own, TeamRun};
 use crate::tracking::{Steer, Tracker};
 use crate::trajectory::{TeamSample, TrackSample, Trajectory, UavSample};
+use standoff_predict::Observation;
 
 /// One UAV during a run.
 struct UavRun<'a> {
@@ -87,6 +89,8 @@ struct Decision {
     team_ref: (DVec2, DVec2),
     /// The wind its law is given.
     law_wind: DVec2,
+    /// With a predictor: its look, for its teammates.
+    look: Option<Look>,
     /// What the team's coordination asked.
     shape: Option<Shape>,
     cmd: GuidanceCommand,
@@ -103,6 +107,7 @@ impl Default for Decision {
             range_m: 0.0,
             team_ref: (DVec2::ZERO, DVec2::ZERO),
             law_wind: DVec2::ZERO,
+            look: None,
             shape: None,
             cmd: GuidanceCommand {
                 heading_rad: 0.0,
@@ -240,6 +245,7 @@ pub(crate) fn run_loop(
                     let ground =
                         u.state.speed_m_s * DVec2::from_angle(u.state.heading_rad) + wind_vel;
                     Own {
+                        look: u.now.look,
                         phase_rad: phase_rad(rel_pos, sign),
                         phase_rate_rad_s: phase_rate_rad_s(rel_pos, ground - ref_vel, sign),
                         pos: u.state.pos,
@@ -247,6 +253,14 @@ pub(crate) fn run_loop(
                 })
             });
             team.exchange(t_s, own);
+            // Teammates' looks that arrived update this UAV's particles.
+            for (i, look) in team.take_looks() {
+                let u = &mut uavs[i];
+                if let Some(tracker) = u.tracker.as_mut() {
+                    let observation = look.seen.map_or(Observation::Miss, Observation::Detection);
+                    tracker.shared_look(dt_s, look.from, &observation, &mut u.rng);
+                }
+            }
             for (i, u) in uavs.iter_mut().enumerate() {
                 u.now.shape = None;
                 if let (true, Steer::Orbit { pos, vel }) = (team.alive(i, t_s), u.now.steer) {
@@ -428,7 +442,15 @@ fn sense(
             (Steer::Orbit { pos, vel }, detected, None, (pos, vel))
         }
         Some(tracker) => {
-            let detected = tracker.look(k, sim.dt_s, u.state.pos, truth.pos, &mut u.rng);
+            let observation = tracker.look(k, sim.dt_s, u.state.pos, truth.pos, &mut u.rng);
+            let detected = matches!(observation, Observation::Detection(_));
+            u.now.look = Some(Look {
+                from: u.state.pos,
+                seen: match observation {
+                    Observation::Detection(p) => Some(p),
+                    Observation::Miss => None,
+                },
+            });
             if plan_now {
                 tracker.plan(&u.state, &u.cfg.limits, wind_vel, &mut u.rng);
             }

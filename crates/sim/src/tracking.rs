@@ -174,8 +174,7 @@ impl Tracker {
     }
 
     /// The look at sample `k` from `uav_pos` at a target truly at `target_pos`: predict by
-    /// `dt_s` (for `k > 0`), observe, update, resample if needed. Returns whether the
-    /// target was detected.
+    /// `dt_s` (for `k > 0`), observe, update, resample if needed. Returns what was seen.
     pub(crate) fn look(
         &mut self,
         k: u64,
@@ -183,12 +182,31 @@ impl Tracker {
         uav_pos: DVec2,
         target_pos: DVec2,
         rng: &mut Pcg64,
-    ) -> bool {
+    ) -> Observation {
         if k > 0 {
             self.pf.predict(dt_s, rng);
         }
         let observation = self.sensor.observe(uav_pos, target_pos, rng);
-        self.pf.update(&self.sensor, uav_pos, &observation, rng);
+        self.update(dt_s, uav_pos, &observation, rng);
+        observation
+    }
+
+    /// A teammate's look from `from` that reached this UAV over the team's link: the same
+    /// update as its own look, on the particles as they are now.
+    pub(crate) fn shared_look(
+        &mut self,
+        dt_s: f64,
+        from: DVec2,
+        observation: &Observation,
+        rng: &mut Pcg64,
+    ) {
+        self.update(dt_s, from, observation, rng);
+    }
+
+    /// The sensor update with `observation` seen from `uav_pos`, resampling, and the
+    /// estimate (with the horizon search: the modes and the tracked one).
+    fn update(&mut self, dt_s: f64, uav_pos: DVec2, observation: &Observation, rng: &mut Pcg64) {
+        self.pf.update(&self.sensor, uav_pos, observation, rng);
         self.pf.resample_if_needed(rng);
         self.estimate = self.pf.estimate();
         if self.search == Search::Horizon {
@@ -202,7 +220,6 @@ impl Tracker {
                 self.estimate.spread_m = m.spread_m;
             }
         }
-        matches!(observation, Observation::Detection(_))
     }
 
     /// One planning cycle from the UAV's state: candidates over the region reachable in one

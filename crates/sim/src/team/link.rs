@@ -20,6 +20,16 @@ use super::settings::{LinkSettings, Neighbours};
 /// Slack for comparing sample times with send and arrival times (s).
 const TIME_EPS_S: f64 = 1e-9;
 
+/// A member's look at the target with `[predictor]`: where it looked from, and the measured
+/// position if it detected the target.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Look {
+    /// The looker's position (m).
+    pub from: DVec2,
+    /// The measured target position (m), `None` for a miss.
+    pub seen: Option<DVec2>,
+}
+
 /// What a member tells the others about itself.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Report {
@@ -33,6 +43,8 @@ pub(crate) struct Report {
     pub pos: DVec2,
     /// The members the sender knows to be lost (bit `i` for member `i`).
     pub lost: u64,
+    /// With `[predictor]`: its latest look.
+    pub look: Option<Look>,
 }
 
 impl Report {
@@ -81,6 +93,8 @@ pub(crate) struct Link {
     counts: LinkCounts,
     /// When some member first dropped each member (s).
     noticed_s: Vec<Option<f64>>,
+    /// Looks delivered at this exchange: (receiver, look), in delivery order.
+    looks: Vec<(usize, Look)>,
 }
 
 impl Link {
@@ -103,6 +117,7 @@ impl Link {
             sending: vec![None; n],
             counts: LinkCounts::default(),
             noticed_s: vec![None; n],
+            looks: Vec::new(),
         }
     }
 
@@ -142,6 +157,7 @@ impl Link {
             }
         }
         let late_after_s = self.settings.message_period_s;
+        self.looks.clear();
         for r in 0..n {
             if reports.get(r).copied().flatten().is_none() {
                 continue;
@@ -158,6 +174,9 @@ impl Link {
                 }
                 if m.last[s].is_none_or(|old| old.t_s < report.t_s) {
                     m.last[s] = Some(report);
+                    if let Some(look) = report.look {
+                        self.looks.push((r, look));
+                    }
                 }
                 lost |= report.lost;
             }
@@ -198,6 +217,11 @@ impl Link {
     /// Whom member `i` listens to now.
     pub fn listens(&self, i: usize) -> &[usize] {
         &self.members[i].listens
+    }
+
+    /// The looks delivered at the last exchange: (receiver, look).
+    pub fn looks(&self) -> &[(usize, Look)] {
+        &self.looks
     }
 
     /// Copies sent, lost and late so far.
@@ -266,6 +290,7 @@ mod tests {
             phase_rate_rad_s: 0.1,
             pos: DVec2::ZERO,
             lost: 0,
+            look: None,
         })
     }
 

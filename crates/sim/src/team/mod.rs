@@ -41,6 +41,8 @@ pub(crate) struct Own {
     pub phase_rate_rad_s: f64,
     /// Position (m).
     pub pos: DVec2,
+    /// With `[predictor]`: its look at this sample.
+    pub look: Option<link::Look>,
 }
 
 /// A team during a run.
@@ -118,9 +120,15 @@ impl TeamRun {
                 phase_rate_rad_s: o.phase_rate_rad_s,
                 pos: o.pos,
                 lost: 0,
+                look: o.look,
             });
         }
         self.link.exchange(t_s, &self.reports);
+    }
+
+    /// The teammates' looks delivered at the last exchange: (receiver, look).
+    pub fn take_looks(&self) -> impl Iterator<Item = (usize, link::Look)> + '_ {
+        self.link.looks().iter().copied()
     }
 
     /// The wanted gap from member `behind` forward to member `ahead` (rad), with `lost`

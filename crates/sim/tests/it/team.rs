@@ -326,3 +326,59 @@ proptest! {
 /// The separation the give-way rule keeps from random bunched starts (m), as measured: it
 /// is a rule of thumb over a 3 s look-ahead, not a guarantee (docs/scenario-format.md).
 const SEPARATION_KEPT_M: f64 = 8.0;
+
+/// The share of samples with the target in at least one UAV's view.
+fn any_view_fraction(r: &RunResult) -> f64 {
+    let seen = r
+        .trajectory
+        .iter()
+        .filter(|s| s.uavs.iter().any(|u| u.in_fov))
+        .count();
+    seen as f64 / r.trajectory.len().max(1) as f64
+}
+
+#[test]
+fn on_the_kouvola_road_target_shared_looks_see_more_than_three_alone_and_one() {
+    let path = scenario_path("team3-kouvola-pd07-wind5");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let team_table = &text[text.find("[team]").unwrap()..text.find("[[uavs]]").unwrap()];
+    let alone = text.replace(team_table, "");
+    let second = alone.match_indices("[[uavs]]").nth(1).unwrap().0;
+    let one = alone[..second].to_owned();
+    let variants = [
+        ("team, shared looks", &text),
+        ("three alone", &alone),
+        ("one UAV", &one),
+    ];
+    let seeds = 1..=20u64;
+    let mut means = Vec::new();
+    let mut table = String::from(
+        "| UAVs | mean fov (target in at least one view) | worst seed | mean estimation RMS (m) |\n\
+         | --- | ---: | ---: | ---: |\n",
+    );
+    for (name, variant) in variants {
+        let (mut sum, mut worst, mut est) = (0.0, f64::INFINITY, 0.0);
+        for seed in seeds.clone() {
+            let t = variant.replace("seed = 14", &format!("seed = {seed}"));
+            let scenario = standoff_sim::parse_scenario(&t, &path).unwrap();
+            let r = standoff_sim::run(&scenario);
+            let fov = any_view_fraction(&r);
+            sum += fov;
+            worst = worst.min(fov);
+            est += r.summary.uavs[0]
+                .metrics
+                .estimation_rms_m
+                .unwrap_or(f64::NAN);
+        }
+        let n = seeds.clone().count() as f64;
+        means.push(sum / n);
+        let _ = writeln!(
+            table,
+            "| {name} | {:.3} | {worst:.3} | {:.1} |",
+            sum / n,
+            est / n
+        );
+    }
+    assert!(means[0] > means[1] && means[0] > means[2], "{table}");
+    check_block("team-kouvola", &table);
+}
