@@ -9,6 +9,7 @@
 //! | `simulator` | one simulator step, the guidance-only simulator ([`fly_guidance_only`]) and a whole 600-step scenario through [`standoff_sim::run`] |
 //! | `sweep` | a Monte Carlo sweep ([`standoff_sim::sweep`]) on 1 and 2 threads |
 //! | `examples/sweep_scaling.rs` | the same sweep on N threads, for CPU-time checks with `/usr/bin/time` |
+//! | `vectorised` | the Rust loop of the Python package's `guidance.command` over 10^6 states ([`vectorised`]); `examples/vectorised_loop.rs` runs it alone (wall time, callgrind) |
 //!
 //! This library holds what the benches share: the benchmark scenario ([`scenario_toml`]),
 //! the guidance-only simulator loop ([`fly_guidance_only`]) and a spread of guidance inputs
@@ -30,6 +31,95 @@ use standoff_guidance::{
     GuidanceInput, GuidanceLaw, GuidanceMode, Lvfg, OrbitDirection, TPlusLvfg, TlvfgPlus, Tvfg,
     UavLimits, UavState,
 };
+
+/// The Rust loop that `standoff.guidance.command` (the Python package, `crates/python`) is
+/// measured against: one [`GuidanceLaw::command`] per state over [`vectorised::N`] states,
+/// the commands stored, as the package's loop does (bench `vectorised`, example
+/// `vectorised_loop`; `crates/python/bench/bench_command.py` times the same states from
+/// Python).
+pub mod vectorised {
+    use glam::DVec2;
+    use standoff_guidance::{
+        GuidanceCommand, GuidanceInput, GuidanceLaw, L1, Lvfg, Npfg, OrbitDirection, TPlusLvfg,
+        Tvfg, UavLimits, UavState,
+    };
+
+    /// Number of states.
+    pub const N: usize = 1_000_000;
+
+    /// The laws of the comparison, by key.
+    pub const LAWS: [&str; 5] = ["lvfg", "tvfg", "tlvfg", "npfg", "l1"];
+
+    /// The states: a 1000 x 1000 grid of positions within 300 m of the target, headings
+    /// spread over the circle (`frac(0.618034 i)`), 14 m/s at 30 deg/s, wind 2 m/s toward
+    /// -45 deg, the target at rest, 1 s step.
+    pub fn states() -> Vec<GuidanceInput> {
+        let limits = UavLimits::constant_speed(14.0, 30f64.to_radians());
+        let wind = DVec2::new(2.0_f64.sqrt(), -(2.0_f64.sqrt()));
+        (0..N)
+            .map(|i| {
+                let (gx, gy) = ((i % 1000) as f64, (i / 1000) as f64);
+                let rel = DVec2::new(-300.0 + 600.0 * gx / 999.0, -300.0 + 600.0 * gy / 999.0);
+                let heading =
+                    (i as f64 * 0.618_034).fract() * std::f64::consts::TAU - std::f64::consts::PI;
+                GuidanceInput {
+                    rel_pos: rel,
+                    target_vel: DVec2::ZERO,
+                    wind_vel: wind,
+                    uav: UavState::new(rel, heading, 14.0),
+                    limits,
+                    dt_s: 1.0,
+                }
+            })
+            .collect()
+    }
+
+    /// The command of law `key` (one of [`LAWS`]) about a 30 m counter-clockwise circle, as
+    /// the package evaluates it: L1 forgets its previous `eta` before each state.
+    pub fn law(key: &str) -> Option<Box<dyn Fn(&GuidanceInput) -> GuidanceCommand>> {
+        let (r, dir) = (30.0, OrbitDirection::Ccw);
+        let boxed = |l: Box<dyn GuidanceLaw>| -> Box<dyn Fn(&GuidanceInput) -> GuidanceCommand> {
+            Box::new(move |i| l.command(i))
+        };
+        Some(match key {
+            "lvfg" => boxed(Box::new(Lvfg::new(r, dir))),
+            "tvfg" => boxed(Box::new(Tvfg::new(r, dir))),
+            "tlvfg" => boxed(Box::new(TPlusLvfg::new(r, dir))),
+            "npfg" => boxed(Box::new(Npfg::new(r, dir, 14.0))),
+            "l1" => {
+                let l1 = L1::new(r, dir);
+                Box::new(move |i| {
+                    l1.reset();
+                    l1.command(i)
+                })
+            }
+            _ => return None,
+        })
+    }
+
+    /// The outputs of one pass: headings, speeds, feasibility and modes.
+    pub type Outputs = (Vec<f64>, Vec<f64>, Vec<u8>, Vec<u8>);
+
+    /// Outputs for `n` states.
+    pub fn outputs(n: usize) -> Outputs {
+        (vec![0.0; n], vec![0.0; n], vec![0u8; n], vec![0u8; n])
+    }
+
+    /// The commands of `law` for every state, into `out`.
+    pub fn fill(
+        law: &dyn Fn(&GuidanceInput) -> GuidanceCommand,
+        inputs: &[GuidanceInput],
+        out: &mut Outputs,
+    ) {
+        for (i, input) in inputs.iter().enumerate() {
+            let c = law(input);
+            out.0[i] = c.heading_rad;
+            out.1[i] = c.speed_m_s;
+            out.2[i] = u8::from(c.feasible);
+            out.3[i] = u8::from(c.mode != standoff_guidance::GuidanceMode::Nominal);
+        }
+    }
+}
 
 /// Standoff radius of every bench (m), the paper's 40 m.
 pub const RADIUS_M: f64 = 40.0;

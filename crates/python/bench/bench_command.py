@@ -1,7 +1,10 @@
 """Times standoff.guidance.command on 10^6 states, the states of the Rust reference bench
 `vectorised_1e6` (crates/benches/benches/vectorised.rs), best of `--repeat` calls.
 
-    python crates/python/bench/bench_command.py [--repeat 7]
+    python crates/python/bench/bench_command.py [--repeat 7] [--law tlvfg]
+
+`--repeat 0` only builds the states: the baseline of an instruction count (callgrind,
+docs/performance.md).
 
 Prints one line per law: nanoseconds per state. Compare with
 `cargo bench -p standoff-benches --bench vectorised` (docs/performance.md, section Python).
@@ -28,11 +31,14 @@ def states():
 
 def main() -> None:
     p = argparse.ArgumentParser()
-    p.add_argument("--repeat", type=int, default=7)
+    p.add_argument("--repeat", type=int, default=7, help="calls per law (0: only build the states)")
+    p.add_argument("--law", action="append", help="a law key (repeatable; default: all five)")
     args = p.parse_args()
     rel, heading = states()
     wind = (math.sqrt(2.0), -math.sqrt(2.0))
-    for law in ("lvfg", "tvfg", "tlvfg", "npfg", "l1"):
+    for law in args.law or ("lvfg", "tvfg", "tlvfg", "npfg", "l1"):
+        if args.repeat == 0:
+            continue
         best = math.inf
         for _ in range(args.repeat):
             t0 = time.perf_counter()

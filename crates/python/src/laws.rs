@@ -3,10 +3,13 @@
 //! strides, and the law's loop run without the GIL), every element computed by the scalar law of
 //! `standoff-guidance` exactly as the simulator calls it.
 
+use std::cell::RefCell;
+
 use glam::DVec2;
 use pyo3::buffer::PyBuffer;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyByteArray;
 use standoff_guidance::{
     GuidanceInput, GuidanceLaw, GuidanceMode, InfeasibleOrbit, L1, Lvfg, Npfg, OrbitDirection,
     TPlusLvfg, TlvfgPlus, Tvfg, UavLimits, UavState,
@@ -51,13 +54,25 @@ impl Input {
     }
 }
 
-/// The inputs of one call: float64 buffers (any strides) of `n` elements or of one.
+/// Largest input copies kept for the next call, per thread (f64 values, all inputs together):
+/// reusing them spares a large call the page faults of fresh memory.
+const KEEP_VALUES: usize = 8 << 20;
+
+thread_local! {
+    /// The input copies of the last call on this thread, for reuse.
+    static SPARE: RefCell<Vec<Vec<f64>>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The inputs of one call: float64 buffers (any strides) of `n` elements or of one, copied
+/// out into reused vectors ([`give_back`] returns them).
 fn inputs(py: Python<'_>, n: usize, objs: &[(&str, &Bound<'_, PyAny>)]) -> PyResult<Vec<Input>> {
+    let mut spare = SPARE.with(|s| std::mem::take(&mut *s.borrow_mut()));
     objs.iter()
         .map(|(name, obj)| {
             let buf = PyBuffer::<f64>::get(obj)
                 .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
-            let stride = match buf.item_count() {
+            let len = buf.item_count();
+            let stride = match len {
                 1 => 0,
                 len if len == n => 1,
                 len => {
@@ -66,12 +81,21 @@ fn inputs(py: Python<'_>, n: usize, objs: &[(&str, &Bound<'_, PyAny>)]) -> PyRes
                     )));
                 }
             };
-            let data = buf
-                .to_vec(py)
+            let mut data = spare.pop().unwrap_or_default();
+            data.resize(len, 0.0);
+            buf.copy_to_slice(py, &mut data)
                 .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
             Ok(Input { data, stride })
         })
         .collect()
+}
+
+/// Keeps the inputs' vectors for the next call on this thread (up to [`KEEP_VALUES`]).
+fn give_back(inputs: Vec<Input>) {
+    let kept: Vec<Vec<f64>> = inputs.into_iter().map(|i| i.data).collect();
+    if kept.iter().map(Vec::capacity).sum::<usize>() <= KEEP_VALUES {
+        SPARE.with(|s| *s.borrow_mut() = kept);
+    }
 }
 
 /// Copies `values` into the writable float64/uint8 buffer `obj` of the same length.
@@ -150,17 +174,18 @@ fn build_law(
 }
 
 /// Heading and speed commands of `law` for `n` states (see `standoff.guidance.command`).
-/// Inputs are float64 arrays of `n` values or of one; outputs are written into `out_*`.
+/// Inputs are float64 arrays of `n` values or of one. Returns one bytearray of `18 n` bytes:
+/// `n` headings (rad) and `n` speeds (m/s) as native-endian f64, then `n` feasibility bytes
+/// (0/1) and `n` mode codes (indices into `MODES`).
 #[pyfunction]
 #[pyo3(signature = (
     law, n, rel_x, rel_y, heading_rad, speed_m_s, target_vx, target_vy, wind_x, wind_y,
     dt_s, radius_m, direction, turn_rate_max_rad_s, speed_min_m_s, speed_max_m_s,
-    min_turn_radius_m, infeasible_orbit, nominal_speed_m_s,
-    out_heading_rad, out_speed_m_s, out_feasible, out_mode
+    min_turn_radius_m, infeasible_orbit, nominal_speed_m_s
 ))]
 #[allow(clippy::too_many_arguments)]
-pub fn command(
-    py: Python<'_>,
+pub fn command<'py>(
+    py: Python<'py>,
     law: &str,
     n: usize,
     rel_x: &Bound<'_, PyAny>,
@@ -180,11 +205,7 @@ pub fn command(
     min_turn_radius_m: Option<f64>,
     infeasible_orbit: &str,
     nominal_speed_m_s: f64,
-    out_heading_rad: &Bound<'_, PyAny>,
-    out_speed_m_s: &Bound<'_, PyAny>,
-    out_feasible: &Bound<'_, PyAny>,
-    out_mode: &Bound<'_, PyAny>,
-) -> PyResult<()> {
+) -> PyResult<Bound<'py, PyByteArray>> {
     let law_obj = build_law(
         law,
         radius_m,
@@ -215,31 +236,41 @@ pub fn command(
     let [rx, ry, hd, sp, tvx, tvy, wx, wy] = s.as_slice() else {
         return Err(PyValueError::new_err("internal error: inputs"));
     };
-    let (mut oh, mut os) = (vec![0.0; n], vec![0.0; n]);
-    let (mut of, mut om) = (vec![0u8; n], vec![0u8; n]);
-    py.detach(|| {
-        for i in 0..n {
-            let rel_pos = DVec2::new(rx.at(i), ry.at(i));
-            let input = GuidanceInput {
-                rel_pos,
-                target_vel: DVec2::new(tvx.at(i), tvy.at(i)),
-                wind_vel: DVec2::new(wx.at(i), wy.at(i)),
-                uav: UavState::new(rel_pos, hd.at(i), sp.at(i)),
-                limits,
-                dt_s,
-            };
-            let cmd = law_obj.command(&input);
-            oh[i] = cmd.heading_rad;
-            os[i] = cmd.speed_m_s;
-            of[i] = u8::from(cmd.feasible);
-            om[i] = mode_code(cmd.mode);
-        }
+    let len = n
+        .checked_mul(18)
+        .ok_or_else(|| PyValueError::new_err("too many states"))?;
+    // The four outputs, written in place into one bytearray that numpy then views: headings
+    // and speeds (native-endian f64), feasibility and mode codes (one byte each).
+    let out = PyByteArray::new_with(py, len, |buf: &mut [u8]| {
+        let (headings, rest) = buf.split_at_mut(8 * n);
+        let (speeds, rest) = rest.split_at_mut(8 * n);
+        let (feasible, modes) = rest.split_at_mut(n);
+        py.detach(|| {
+            let outs = headings
+                .chunks_exact_mut(8)
+                .zip(speeds.chunks_exact_mut(8))
+                .zip(feasible.iter_mut().zip(modes.iter_mut()));
+            for (i, ((h, s), (f, m))) in outs.enumerate() {
+                let rel_pos = DVec2::new(rx.at(i), ry.at(i));
+                let input = GuidanceInput {
+                    rel_pos,
+                    target_vel: DVec2::new(tvx.at(i), tvy.at(i)),
+                    wind_vel: DVec2::new(wx.at(i), wy.at(i)),
+                    uav: UavState::new(rel_pos, hd.at(i), sp.at(i)),
+                    limits,
+                    dt_s,
+                };
+                let cmd = law_obj.command(&input);
+                h.copy_from_slice(&cmd.heading_rad.to_ne_bytes());
+                s.copy_from_slice(&cmd.speed_m_s.to_ne_bytes());
+                *f = u8::from(cmd.feasible);
+                *m = mode_code(cmd.mode);
+            }
+        });
+        Ok(())
     });
-    output(py, "out_heading_rad", out_heading_rad, &oh)?;
-    output(py, "out_speed_m_s", out_speed_m_s, &os)?;
-    output(py, "out_feasible", out_feasible, &of)?;
-    output(py, "out_mode", out_mode, &om)?;
-    Ok(())
+    give_back(s);
+    out
 }
 
 /// The field direction of `law` at `n` relative positions (unit vectors, zero where the law

@@ -80,11 +80,7 @@ def command(
     min_turn_radius_m: Optional[float],
     infeasible_orbit: str,
     nominal_speed_m_s: float,
-    out_heading_rad: Any,
-    out_speed_m_s: Any,
-    out_feasible: Any,
-    out_mode: Any,
-) -> None: ...
+) -> bytearray: ...
 def field(
     law: str, n: int, rel_x: Any, rel_y: Any, radius_m: float, direction: str, out_x: Any, out_y: Any
 ) -> None: ...

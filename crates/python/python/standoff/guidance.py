@@ -44,12 +44,13 @@ class Command(NamedTuple):
 
 
 def _flat(a: np.ndarray, shape: Tuple[int, ...]) -> np.ndarray:
-    """One value (broadcast by the Rust loop), or a float64 view of ``shape`` (any strides:
-    the Rust side copies it out once, in C order)."""
+    """One value (broadcast by the Rust loop), or a C-contiguous float64 array of ``shape``
+    (numpy's own copy when ``a`` is strided or broadcast: the Rust side then copies it out
+    of its buffer with one memcpy)."""
     a = np.asarray(a, dtype=np.float64)
     if a.size == 1:
         return a.reshape(1)
-    return np.broadcast_to(a, shape)
+    return np.ascontiguousarray(np.broadcast_to(a, shape))
 
 
 def _xy(name: str, v: Any) -> Tuple[np.ndarray, np.ndarray]:
@@ -120,12 +121,8 @@ def command(
             raise ValueError("npfg: give nominal_speed_m_s for an array of speeds")
         nominal_speed_m_s = one_speed if one_speed is not None else 0.0
     n = int(np.prod(shape, dtype=np.int64))
-    out_h = np.empty(n, dtype=np.float64)
-    out_s = np.empty(n, dtype=np.float64)
-    out_f = np.empty(n, dtype=np.uint8)
-    out_m = np.empty(n, dtype=np.uint8)
     flat = [_flat(a, shape) for a in arrays]
-    _standoff.command(
+    raw = _standoff.command(
         law,
         n,
         *flat,
@@ -138,16 +135,13 @@ def command(
         None if min_turn_radius_m is None else float(min_turn_radius_m),
         infeasible_orbit,
         float(nominal_speed_m_s),
-        out_h,
-        out_s,
-        out_f,
-        out_m,
     )
+    # Four arrays viewing the one buffer the Rust loop wrote (no copy).
     return Command(
-        out_h.reshape(shape),
-        out_s.reshape(shape),
-        out_f.view(bool).reshape(shape),
-        out_m.reshape(shape),
+        np.frombuffer(raw, np.float64, n, 0).reshape(shape),
+        np.frombuffer(raw, np.float64, n, 8 * n).reshape(shape),
+        np.frombuffer(raw, np.bool_, n, 16 * n).reshape(shape),
+        np.frombuffer(raw, np.uint8, n, 17 * n).reshape(shape),
     )
 
 
