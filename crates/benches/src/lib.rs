@@ -74,13 +74,14 @@ pub mod vectorised {
             .collect()
     }
 
+    /// One law's command for one state.
+    pub type Command = Box<dyn Fn(&GuidanceInput) -> GuidanceCommand>;
+
     /// The command of law `key` (one of [`LAWS`]) about a 30 m counter-clockwise circle, as
     /// the package evaluates it: L1 forgets its previous `eta` before each state.
-    pub fn law(key: &str) -> Option<Box<dyn Fn(&GuidanceInput) -> GuidanceCommand>> {
+    pub fn law(key: &str) -> Option<Command> {
         let (r, dir) = (30.0, OrbitDirection::Ccw);
-        let boxed = |l: Box<dyn GuidanceLaw>| -> Box<dyn Fn(&GuidanceInput) -> GuidanceCommand> {
-            Box::new(move |i| l.command(i))
-        };
+        let boxed = |l: Box<dyn GuidanceLaw>| -> Command { Box::new(move |i| l.command(i)) };
         Some(match key {
             "lvfg" => boxed(Box::new(Lvfg::new(r, dir))),
             "tvfg" => boxed(Box::new(Tvfg::new(r, dir))),
@@ -290,6 +291,32 @@ seeds = {seeds}
 mod tests {
     use super::*;
     use std::path::Path;
+
+    #[test]
+    fn vectorised_loop_stores_each_states_command() {
+        use vectorised::{LAWS, N, fill, law, outputs, states};
+        let inputs = states();
+        assert_eq!(inputs.len(), N);
+        assert!(
+            inputs
+                .iter()
+                .all(|i| i.rel_pos.abs().max_element() <= 300.0 + 1e-9)
+        );
+        let mut out = outputs(N);
+        for key in LAWS {
+            let command = law(key).unwrap();
+            fill(&*command, &inputs, &mut out);
+            for i in [0, 1, 4_999, 500_500, N - 1] {
+                let c = law(key).unwrap()(&inputs[i]);
+                assert_eq!(
+                    (out.0[i], out.1[i]),
+                    (c.heading_rad, c.speed_m_s),
+                    "{key} {i}"
+                );
+            }
+        }
+        assert!(law("pid").is_none());
+    }
 
     #[test]
     fn plus_inputs_are_in_the_mode_they_bench() {
