@@ -66,6 +66,7 @@ fn columns(result: &RunResult) -> Vec<(String, Column)> {
     });
     let obstacles = !result.plot.obstacles.is_empty();
     let modes = result.summary.uavs.iter().any(|u| u.law == "tlvfg-plus");
+    let team = result.summary.team.is_some();
     let mut cols: Vec<(String, Column)> = Vec::new();
     let head = |f: &dyn Fn(&standoff_sim::Sample<'_>) -> f64| -> Column {
         Column::F64(t.iter().map(|s| f(&s)).collect())
@@ -138,6 +139,14 @@ fn columns(result: &RunResult) -> Vec<(String, Column)> {
                 name("mode"),
                 Column::Str(t.uav(i).map(|u| u.mode.key()).collect()),
             ));
+        }
+        if team {
+            let member = |g: &dyn Fn(&standoff_sim::TeamSample) -> f64| {
+                f(&|u| u.team.as_ref().map_or(f64::NAN, g))
+            };
+            cols.push((name("phase_deg"), member(&|m| m.phase_deg)));
+            cols.push((name("circle_m"), member(&|m| m.circle_m)));
+            cols.push((name("alive"), b(&|u| u.team.is_some_and(|m| m.alive))));
         }
     }
     cols

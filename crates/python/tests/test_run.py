@@ -13,7 +13,8 @@ import standoff
 from conftest import SCENARIOS
 
 # One scenario of each kind of output: two UAVs, moving target, particles with the horizon
-# search on a road map, obstacles, tlvfg-plus (its mode column), [conditions].
+# search on a road map, obstacles, tlvfg-plus (its mode column), Kouvola's road target, a team that
+# loses a member (phase, circle, alive).
 CASES = [
     ("fig12-wind02.toml", None),
     ("fig13-target05-wind02.toml", 7),
@@ -21,6 +22,7 @@ CASES = [
     ("obstacle-on-orbit.toml", None),
     ("plus-fig12-wind13.toml", 11),
     ("road-kouvola.toml", 2),
+    ("team4-loses-one-phase.toml", None),  # [team]: phase, circle, alive
 ]
 
 
@@ -75,7 +77,7 @@ def read_csv(text):
     return rows[0], rows[1:]
 
 
-BOOL_SUFFIXES = ("_in_fov", "_detected", "_feasible", "_searching", "_avoiding")
+BOOL_SUFFIXES = ("_in_fov", "_detected", "_feasible", "_searching", "_avoiding", "_alive")
 
 
 @pytest.mark.parametrize("name,seed", CASES)
