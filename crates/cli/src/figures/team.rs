@@ -92,7 +92,9 @@ pub fn team(ctx: &Ctx) -> Result<FigureOutput, CliError> {
             ));
         }
         charts.push(LineChart {
-            title: format!("{law}: gaps between neighbours in phase, 4 UAVs, wind 5 m/s"),
+            title: format!(
+                "team-gaps, {law}: gaps between neighbours in phase, 4 UAVs, wind 5 m/s"
+            ),
             x_desc: "time (s)".into(),
             y_desc: "gap (deg)".into(),
             series,

@@ -28,6 +28,9 @@ fn ids() -> Vec<&'static str> {
         "fig02", "fig03", "fig05", "fig06", "fig07", "fig08", "fig11", "fig12", "fig13",
     ];
     ids.extend(["fig14", "fig15"].into_iter().filter(|id| has(id)));
+    if has("team4-wind5") {
+        ids.extend(["team", "team-gaps"]);
+    }
     ids
 }
 
@@ -104,7 +107,7 @@ fn figures_writes_every_file_with_the_library_numbers() {
                 assert!(text.starts_with("<svg") && text.contains("</svg>"), "{id}");
                 assert!(text.contains(id), "{id}: title");
                 assert!(
-                    text.contains("(m)") || text.contains("(rad)"),
+                    text.contains("(m)") || text.contains("(rad)") || text.contains("(deg)"),
                     "{id}: axis units"
                 );
             } else {
@@ -116,6 +119,21 @@ fn figures_writes_every_file_with_the_library_numbers() {
     assert!(stderr(&out).is_empty(), "stderr: {}", stderr(&out));
     let report = stdout(&out);
     assert!(report.contains("mean LVFG/TVFG ratio"), "{report}");
+
+    // team: at the last sample the phase law's four gaps are within 5 deg of 90 deg, DCF's
+    // are not (it never locks in wind).
+    let rows = read_csv(&dir.path().join("team-gaps.csv"));
+    let t_end = rows.iter().map(|r| num(r, "t_s")).fold(0.0, f64::max);
+    for (law, locked) in [("phase", true), ("dcf", false)] {
+        let last: Vec<f64> = rows
+            .iter()
+            .filter(|r| r["coordination"] == law && num(r, "t_s") == t_end)
+            .map(|r| num(r, "gap_deg"))
+            .collect();
+        assert_eq!(last.len(), 4, "{law}");
+        let worst = last.iter().map(|g| (g - 90.0).abs()).fold(0.0, f64::max);
+        assert_eq!(worst <= 5.0, locked, "{law}: gaps {last:?}");
+    }
 
     // fig07: every closed-form row is Prop. 3 itself; two simulated rows re-run here.
     let rows = read_csv(&dir.path().join("fig07.csv"));
