@@ -6,7 +6,8 @@
 //! `plus/<case>` is one `tlvfg-plus` command averaged over the 150 states of its steady
 //! pattern ([`plus_inputs`]): the fig13 5 m/s target with the receding-horizon plan (P15)
 //! and with the (P14) start alone, and a hold in 13 m/s wind; `*_with_scratch` the same
-//! through `TlvfgPlus::command_with` (the horizon's working memory reused).
+//! through `TlvfgPlus::command_with` (the horizon's working memory reused);
+//! `*_guarded` with the cruise speed told, as the sim does (P16).
 
 // criterion_group!/criterion_main! generate undocumented items.
 #![allow(missing_docs)]
@@ -68,10 +69,15 @@ fn bench_guidance(c: &mut Criterion) {
         .collect();
     let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
     let p14 = plus.with_infeasible_orbit(InfeasibleOrbit::TurnLimited);
+    // (P16): told the cruise speed, as the sim tells it, the law also flies T+LVFG at 10
+    // airspeeds over the horizon against its own command.
+    let guarded = plus.with_cruise_speed(14.0);
     let mut group = c.benchmark_group("plus");
     for (name, law, inputs) in [
         ("receding_orbit", plus, &orbit),
         ("receding_orbit_50hz", plus, &orbit_50hz),
+        ("receding_orbit_guarded", guarded, &orbit),
+        ("receding_orbit_50hz_guarded", guarded, &orbit_50hz),
         ("turn_limited_orbit", p14, &orbit),
         ("receding_hold", plus, &hold),
         ("plain_hold", p14, &hold),

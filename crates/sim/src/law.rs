@@ -39,6 +39,15 @@ impl Law {
         }
     }
 
+    /// The same law, tlvfg-plus told the UAV's cruise speed (its (P16) comparison with
+    /// T+LVFG, `TlvfgPlus::with_cruise_speed`); the other laws as they are.
+    pub fn with_cruise_speed(self, speed_m_s: f64) -> Self {
+        match self {
+            Self::TLvfgPlus(l) => Self::TLvfgPlus(l.with_cruise_speed(speed_m_s)),
+            other => other,
+        }
+    }
+
     fn inner(&self) -> &dyn GuidanceLaw {
         match self {
             Self::Lvfg(l) => l,

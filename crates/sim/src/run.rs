@@ -180,7 +180,15 @@ pub(crate) fn run_loop(
             .map(|p| Tracker::new(p, i, initial, sim, &mut rng));
         uavs.push(UavRun {
             cfg,
-            law: Law::new(cfg, cfg.standoff_radius_m),
+            // tlvfg-plus's (P16), never worse than T+LVFG at the speed the paper's laws
+            // are given; not about a particle-filter estimate (a target on roads breaks
+            // the plan's constant-velocity model) nor in a team (its phase law sets the
+            // airspeed).
+            law: if scenario.predictor.is_none() && scenario.team().is_none() {
+                Law::new(cfg, cfg.standoff_radius_m).with_cruise_speed(cfg.start.speed_m_s)
+            } else {
+                Law::new(cfg, cfg.standoff_radius_m)
+            },
             state: cfg.start,
             rng,
             modes: Default::default(),

@@ -5,6 +5,7 @@
 //! order and seeds its randomness per point, so the files are the same whatever the thread
 //! count. A progress bar is drawn on stderr only when stderr is a terminal.
 
+mod baselines;
 mod coverage;
 mod csv;
 mod efficiency;
@@ -54,6 +55,12 @@ pub struct Figure {
 
 /// Every figure, in order.
 pub const FIGURES: &[Figure] = &[
+    Figure {
+        id: "baselines",
+        about: "every law in six scenarios under six conditions (issue 18), heat map",
+        make: baselines::baselines,
+        runs_scenarios: false,
+    },
     Figure {
         id: "fig02",
         about: "LVFG vector fields, CW and CCW, R = 30 m",

@@ -4,6 +4,7 @@
 //! (no `ttf` feature) estimate label sizes, so nothing here needs fontconfig or freetype.
 
 pub mod field;
+pub mod heat;
 pub mod labels;
 pub mod trajectory;
 pub mod xy;

@@ -8,7 +8,7 @@ use std::path::Path;
 use serde_json::Value;
 use standoff_guidance::{asb_bound_tlvfg, asb_lvfg};
 
-use crate::helpers::{arg, code, scenario_files, standoff, standoff_env, stderr, stdout};
+use crate::helpers::{all_figures, arg, code, scenario_files, standoff_env, stderr, stdout};
 
 /// Every figure the command writes: the computed ones always, the trajectory figures for
 /// every figure that has scenario files (fig05 and fig11-fig13 must have them).
@@ -25,7 +25,16 @@ fn ids() -> Vec<&'static str> {
         assert!(has(id), "scenarios/{id}*.toml missing");
     }
     let mut ids = vec![
-        "fig02", "fig03", "fig05", "fig06", "fig07", "fig08", "fig11", "fig12", "fig13",
+        "baselines",
+        "fig02",
+        "fig03",
+        "fig05",
+        "fig06",
+        "fig07",
+        "fig08",
+        "fig11",
+        "fig12",
+        "fig13",
     ];
     ids.extend(["fig14", "fig15"].into_iter().filter(|id| has(id)));
     if has("team4-wind5") {
@@ -96,12 +105,11 @@ fn fig06_scenario(law: &str, rho_deg: f64) -> String {
 
 #[test]
 fn figures_writes_every_file_with_the_library_numbers() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = standoff(&["figures", "--out", &arg(dir.path())]);
-    assert_eq!(code(&out), Some(0), "{}", stderr(&out));
+    let (dir, out) = all_figures();
+    assert_eq!(code(out), Some(0), "{}", stderr(out));
     for id in ids() {
         for ext in ["svg", "csv"] {
-            let p = dir.path().join(format!("{id}.{ext}"));
+            let p = dir.join(format!("{id}.{ext}"));
             let text = fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
             if ext == "svg" {
                 assert!(text.starts_with("<svg") && text.contains("</svg>"), "{id}");
@@ -116,8 +124,8 @@ fn figures_writes_every_file_with_the_library_numbers() {
         }
     }
     // Every figure has its scenarios, and stderr is no terminal here: no warning, no bar.
-    assert!(stderr(&out).is_empty(), "stderr: {}", stderr(&out));
-    let report = stdout(&out);
+    assert!(stderr(out).is_empty(), "stderr: {}", stderr(out));
+    let report = stdout(out);
     assert!(report.contains("mean LVFG/TVFG ratio"), "{report}");
 
     // team: at the last sample the phase law's four gaps are within 5 deg of 90 deg, DCF's
@@ -136,7 +144,7 @@ fn figures_writes_every_file_with_the_library_numbers() {
     }
 
     // fig07: every closed-form row is Prop. 3 itself; two simulated rows re-run here.
-    let rows = read_csv(&dir.path().join("fig07.csv"));
+    let rows = read_csv(&dir.join("fig07.csv"));
     let mut prop3 = 0;
     for row in rows.iter().filter(|r| r["kind"] == "prop3") {
         let (r, dt, asb) = (num(row, "radius_m"), num(row, "dt_s"), num(row, "asb_m"));
@@ -175,7 +183,7 @@ fn figures_writes_every_file_with_the_library_numbers() {
     }
 
     // fig06: the efficiency rows are the simulator's `efficiency` for the same runs.
-    let rows = read_csv(&dir.path().join("fig06.csv"));
+    let rows = read_csv(&dir.join("fig06.csv"));
     assert_eq!(rows.len(), 2 * 37);
     for (law, rho) in [
         ("tvfg", 0.0),

@@ -103,3 +103,17 @@ pub fn numbers(v: &Value, out: &mut Vec<f64>) {
         _ => {}
     }
 }
+
+/// `standoff figures --out DIR` (every figure), run once per test binary: the figure test
+/// and the baselines table test read the same files. DIR is under the target's temporary
+/// folder; returns it and the command's output.
+pub fn all_figures() -> &'static (PathBuf, Output) {
+    static FIGURES: std::sync::OnceLock<(PathBuf, Output)> = std::sync::OnceLock::new();
+    FIGURES.get_or_init(|| {
+        let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join(format!("standoff-figures-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let out = standoff(&["figures", "--out", &arg(&dir)]);
+        (dir, out)
+    })
+}

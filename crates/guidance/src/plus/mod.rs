@@ -131,6 +131,31 @@
 //! 5 m/s target due east: 3.15 m against 2.83 m): the plan then flips between two
 //! patterns mid-turn.
 //!
+//! **(P16) Never worse than the paper's law** (issue 18; [`TlvfgPlus::with_cruise_speed`]):
+//! told the cruise speed `V_c` at which the paper's T+LVFG would fly, the law flies, within
+//! one radius outside the circle, its own command (P7-P15) and the paper's T+LVFG at
+//! constant airspeeds `V_c` and [`BASELINE_SPEEDS`] = 9 airspeeds evenly across the band,
+//! each over the next [`horizon::full_turn_steps`] samples in the plan's model (P15), and
+//! flies T+LVFG's command at the cheapest airspeed when its predicted
+//! `J = sum_j (|p_j| - R)^2` is lower than its own (the refined plan's `J` where P15
+//! planned, else its own command flown over the horizon) by more than
+//! [`GUARD_TIE_M2`] = 1e-4 m^2; T+LVFG's commands it marks infeasible are not flown. This is a rollout over several
+//! base policies (Bertsekas, Tsitsiklis and Wu, "Rollout algorithms for combinatorial
+//! optimization", J. Heuristics 3, 1997): the command flown never has a higher predicted
+//! cost over the horizon than the paper's law's. Without
+//! `V_c`, as without a plan, it is not done. Measured over random configurations
+//! (`crates/guidance/tests/it/never_worse.rs`: R 20-80 m, target at rest or 2-12 m/s,
+//! wind 0-15 m/s, 15-60 deg/s, `V_c` in the 10-20 m/s band): the RMS about `R` within
+//! 2 % or 0.02 m of T+LVFG's and the share in view from the orbit on not lower, in every
+//! one of 600 draws (without it 4 of the first 40 were worse, at most 0.81 against
+//! 0.31 m). T+LVFG at `V_c` alone, compared in the nominal orbit only, left 8 of 400
+//! draws worse by 0.02-0.05 m (the two policies alternating); the grid gives margin.
+//! The sim tells the law the UAV's start speed, the speed it gives the paper's laws,
+//! except about a particle-filter estimate (a target on roads breaks the plan's
+//! constant-velocity model; there it took issue 16's road search over its bar: with
+//! misses in calm air the mean estimation RMS went from 5.1 to 10.7-12.6 m, one seed
+//! losing the target for a minute).
+//!
 //! # Modes
 //! Each command reports its [`GuidanceMode`]: `Nominal` (requested orbit),
 //! `TurnLimited { min_circle_radius_m }` (P15, default, or P14) or `RadiusAdapted { radius_m }`
@@ -204,6 +229,7 @@ pub struct TlvfgPlus {
     radius_m: f64,
     direction: OrbitDirection,
     infeasible: InfeasibleOrbit,
+    cruise_speed_m_s: Option<f64>,
 }
 
 /// What [`TlvfgPlus`] flies when the requested circle needs more heading rate than the
@@ -237,7 +263,24 @@ impl TlvfgPlus {
             radius_m: if radius_m > 0.0 { radius_m } else { 0.0 },
             direction,
             infeasible: InfeasibleOrbit::default(),
+            cruise_speed_m_s: None,
         }
+    }
+
+    /// The same law told the airspeed the paper's laws would fly, the UAV's cruise
+    /// speed (m/s): (P16) then also flies T+LVFG at that airspeed (clamped into the
+    /// band) over the horizon against its own command. A non-finite or non-positive speed
+    /// counts as not told.
+    pub fn with_cruise_speed(self, speed_m_s: f64) -> Self {
+        Self {
+            cruise_speed_m_s: (speed_m_s.is_finite() && speed_m_s > 0.0).then_some(speed_m_s),
+            ..self
+        }
+    }
+
+    /// The cruise speed told with [`Self::with_cruise_speed`] (m/s), if any.
+    pub fn cruise_speed_m_s(&self) -> Option<f64> {
+        self.cruise_speed_m_s
     }
 
     /// The same law with another choice for an infeasible circle ([`InfeasibleOrbit`]).
@@ -326,55 +369,23 @@ impl TlvfgPlus {
     /// (P15) Receding-horizon plan: within one radius outside the circle, each of the
     /// `starts` (laws flown over the next [`horizon::full_turn_steps`] samples) is refined
     /// by [`horizon::refine`], and the first move of the cheapest plan is flown, reported
-    /// in the first start's mode; farther out, and for a model it cannot plan for, the
-    /// first start's command.
+    /// in the first start's mode, with its predicted cost; farther out, and for a model it
+    /// cannot plan for, the first start's command and no cost.
     fn receding_command(
         &self,
         input: &GuidanceInput,
         starts: &[&dyn Fn(&GuidanceInput) -> GuidanceCommand],
         mut scratch: Option<&mut horizon::HorizonScratch>,
-    ) -> GuidanceCommand {
+    ) -> (GuidanceCommand, Option<f64>) {
         let first = starts[0](input);
-        // The plan's grid (P15): the control step, or the step whose MAX_HORIZON samples
-        // span one full turn when the control step is finer (at 50 Hz a full turn is
-        // hundreds of samples).
-        let plan = GuidanceInput {
-            dt_s: horizon::plan_dt_s(&input.limits, input.dt_s),
-            ..*input
+        let Some((plan, model, h)) = self.plan_grid(input) else {
+            return (first, None);
         };
-        let input = &plan;
-        let model = horizon::HorizonModel {
-            rel_pos: input.rel_pos,
-            heading_rad: input.uav.heading_rad,
-            drift_vel: input.wind_vel - input.target_vel,
-            dt_s: input.dt_s,
-            radius_m: self.radius_m,
-            limits: input.limits,
-        };
-        let near = input.rel_pos.length() - self.radius_m <= self.radius_m;
-        if !(near && model.is_valid()) {
-            return first;
-        }
-        let h = horizon::full_turn_steps(&input.limits, input.dt_s);
         let mut best: Option<(f64, horizon::Move)> = None;
         for start in starts {
             let mut moves = [horizon::Move::default(); horizon::MAX_HORIZON];
             let moves = &mut moves[..h];
-            let mut sample = *input;
-            for m in moves.iter_mut() {
-                let cmd = start(&sample);
-                let before = sample.uav;
-                sample
-                    .uav
-                    .step(&cmd, &input.limits, input.wind_vel, input.dt_s);
-                *m = horizon::Move {
-                    turn_rad: standoff_geometry::wrap_angle(
-                        sample.uav.heading_rad - before.heading_rad,
-                    ),
-                    speed_m_s: sample.uav.speed_m_s,
-                };
-                sample.rel_pos += sample.uav.pos - before.pos - input.dt_s * input.target_vel;
-            }
+            roll_out(&plan, start, moves);
             let cost = match scratch.as_deref_mut() {
                 Some(scratch) => horizon::refine_with(&model, moves, scratch),
                 None => horizon::refine(&model, moves),
@@ -384,14 +395,144 @@ impl TlvfgPlus {
             }
         }
         match best {
-            Some((cost, m)) if cost.is_finite() => GuidanceCommand {
-                heading_rad: horizon::first_heading_rad(&model, &[m]),
-                speed_m_s: m.speed_m_s,
-                feasible: true,
-                mode: first.mode,
-            },
-            _ => first,
+            Some((cost, m)) if cost.is_finite() => (
+                GuidanceCommand {
+                    heading_rad: horizon::first_heading_rad(&model, &[m]),
+                    speed_m_s: m.speed_m_s,
+                    feasible: true,
+                    mode: first.mode,
+                },
+                Some(cost),
+            ),
+            _ => (first, None),
         }
+    }
+
+    /// The plan's input (the control input on the grid of [`horizon::plan_dt_s`]), its
+    /// model and horizon, when the UAV is within one radius outside the circle and the
+    /// model can be planned for (P15); else `None`.
+    fn plan_grid(
+        &self,
+        input: &GuidanceInput,
+    ) -> Option<(GuidanceInput, horizon::HorizonModel, usize)> {
+        // The plan's grid (P15): the control step, or the step whose MAX_HORIZON samples
+        // span one full turn when the control step is finer (at 50 Hz a full turn is
+        // hundreds of samples).
+        let plan = GuidanceInput {
+            dt_s: horizon::plan_dt_s(&input.limits, input.dt_s),
+            ..*input
+        };
+        let model = horizon::HorizonModel {
+            rel_pos: plan.rel_pos,
+            heading_rad: plan.uav.heading_rad,
+            drift_vel: plan.wind_vel - plan.target_vel,
+            dt_s: plan.dt_s,
+            radius_m: self.radius_m,
+            limits: plan.limits,
+        };
+        let near = plan.rel_pos.length() - self.radius_m <= self.radius_m;
+        (near && model.is_valid()).then(|| {
+            (
+                plan,
+                model,
+                horizon::full_turn_steps(&plan.limits, plan.dt_s),
+            )
+        })
+    }
+
+    /// (P16) Never worse than the paper's law: `own` (this law's command, with its
+    /// predicted cost over the horizon if it planned one) against the paper's T+LVFG at
+    /// the cruise speed and at [`BASELINE_SPEEDS`] constant airspeeds across the band,
+    /// each flown over the next [`horizon::full_turn_steps`] samples in the plan's model
+    /// (P15). The T+LVFG command of the cheapest is flown when its predicted cost is lower
+    /// than `own`'s by more than [`GUARD_TIE_M2`] (an unplanned `own`, `own_law`'s, is
+    /// flown over the horizon too), in `own`'s mode; else `own`. Without a cruise speed,
+    /// farther than one radius outside the circle, and for a model it cannot plan for,
+    /// `own`.
+    fn guarded(
+        &self,
+        input: &GuidanceInput,
+        own: GuidanceCommand,
+        own_cost: Option<f64>,
+        own_law: &dyn Fn(&GuidanceInput) -> GuidanceCommand,
+    ) -> GuidanceCommand {
+        let (Some(cruise), Some((plan, model, h))) = (self.cruise_speed_m_s, self.plan_grid(input))
+        else {
+            return own;
+        };
+        let mut moves = [horizon::Move::default(); horizon::MAX_HORIZON];
+        let moves = &mut moves[..h];
+        let own_cost = own_cost.unwrap_or_else(|| {
+            roll_out(&plan, own_law, moves);
+            model.cost(moves)
+        });
+        let paper = TPlusLvfg::new(self.radius_m, self.direction);
+        let (lo, hi) = orbit::speed_band(&input.limits);
+        let at = |i: &GuidanceInput, v: f64| {
+            let i = GuidanceInput {
+                uav: UavState {
+                    speed_m_s: v,
+                    ..i.uav
+                },
+                ..*i
+            };
+            paper.command(&i)
+        };
+        let grid =
+            (0..BASELINE_SPEEDS).map(|k| lo + (hi - lo) * k as f64 / (BASELINE_SPEEDS - 1) as f64);
+        let mut best: Option<(f64, f64)> = None;
+        for v in core::iter::once(cruise.clamp(lo, hi)).chain(grid) {
+            // A command T+LVFG itself marks infeasible (the wind triangle cannot hold its
+            // course) is not flown.
+            if !at(input, v).feasible {
+                continue;
+            }
+            roll_out(&plan, &|i: &GuidanceInput| at(i, v), moves);
+            let cost = model.cost(moves);
+            if cost < best.map_or(own_cost - GUARD_TIE_M2, |(c, _)| c) {
+                best = Some((cost, v));
+            }
+        }
+        match best {
+            Some((_, v)) => GuidanceCommand {
+                mode: own.mode,
+                ..at(input, v)
+            },
+            None => own,
+        }
+    }
+}
+
+/// Airspeeds, evenly across the band from `v_min` to `v_max`, at which (P16) flies the
+/// paper's T+LVFG over the horizon against the law's own command (besides the cruise
+/// speed). 5 left 1 of 600 random draws worse than T+LVFG; 9 none.
+pub const BASELINE_SPEEDS: usize = 9;
+
+/// (P16) keeps the law's own command unless T+LVFG's predicted cost is lower by more
+/// than this (m^2 over the horizon: 1 cm of range error once), so that exact ties (an
+/// exact hold, where both cost nothing) stay with the law.
+pub const GUARD_TIE_M2: f64 = 1e-4;
+
+/// Flies `law` over `moves.len()` samples of `plan` (the plan's grid) in the sampled
+/// model (turn-limited heading, then the move in the wind, the target at its constant
+/// velocity) and writes the moves it made (the heading change and airspeed of each).
+fn roll_out(
+    plan: &GuidanceInput,
+    law: &dyn Fn(&GuidanceInput) -> GuidanceCommand,
+    moves: &mut [horizon::Move],
+) {
+    let mut sample = *plan;
+    for m in moves.iter_mut() {
+        let cmd = law(&sample);
+        let before = sample.uav;
+        sample
+            .uav
+            .step(&cmd, &plan.limits, plan.wind_vel, plan.dt_s);
+        *m = horizon::Move {
+            turn_rad: standoff_geometry::wrap_angle(sample.uav.heading_rad - before.heading_rad),
+            speed_m_s: sample.uav.speed_m_s,
+        };
+        sample.rel_pos += sample.uav.pos - before.pos - plan.dt_s * plan.target_vel;
     }
 }
 
@@ -484,23 +625,25 @@ impl TlvfgPlus {
         let receding = self.infeasible == InfeasibleOrbit::RecedingHorizon;
         let p14 = |i: &GuidanceInput| self.turn_limited_command(i, &plan);
         let hold = |i: &GuidanceInput| station_keeping(i, self.radius_m);
+        let orbit = |i: &GuidanceInput| self.orbit_command(i, &plan);
         match plan.mode {
             GuidanceMode::RadiusAdapted { .. } | GuidanceMode::TurnLimited { .. } if receding => {
-                self.receding_command(input, &[&p14], scratch)
+                let (cmd, cost) = self.receding_command(input, &[&p14], scratch);
+                self.guarded(input, cmd, cost, &p14)
             }
             GuidanceMode::RadiusAdapted { .. }
                 if self.infeasible == InfeasibleOrbit::TurnLimited =>
             {
                 p14(input)
             }
-            GuidanceMode::Nominal | GuidanceMode::RadiusAdapted { .. } => {
-                self.orbit_command(input, &plan)
-            }
+            GuidanceMode::Nominal if receding => self.guarded(input, orbit(input), None, &orbit),
+            GuidanceMode::Nominal | GuidanceMode::RadiusAdapted { .. } => orbit(input),
             // `plan_orbit` never returns it; flown like its source, the adapted plan.
             GuidanceMode::TurnLimited { .. } => p14(input),
             // The inexact hold below `v_min` (P10): refined from the hold and from (P14).
             GuidanceMode::StationKeeping if receding => {
-                self.receding_command(input, &[&hold, &p14], scratch)
+                let (cmd, cost) = self.receding_command(input, &[&hold, &p14], scratch);
+                self.guarded(input, cmd, cost, &hold)
             }
             GuidanceMode::StationKeeping => hold(input),
             GuidanceMode::MinimumDrift => minimum_drift(input),

@@ -7,6 +7,7 @@ mod flight;
 mod grid;
 mod infeasible;
 mod moving;
+mod never_worse;
 mod plus;
 mod props;
 mod stack;
