@@ -130,7 +130,7 @@ fn figures_writes_every_file_with_the_library_numbers() {
 
     // team: at the last sample the phase law's four gaps are within 5 deg of 90 deg, DCF's
     // are not (it never locks in wind).
-    let rows = read_csv(&dir.path().join("team-gaps.csv"));
+    let rows = read_csv(&dir.join("team-gaps.csv"));
     let t_end = rows.iter().map(|r| num(r, "t_s")).fold(0.0, f64::max);
     for (law, locked) in [("phase", true), ("dcf", false)] {
         let last: Vec<f64> = rows
