@@ -25,6 +25,7 @@
 //! | The eight keys with a fixed set of values, their decoder and messages | [`Keyed`], [`keyed`] |
 //! | Resource limits | [`limits`] |
 //! | Monte Carlo sweeps: `[sweep]` grid x seeds, shards, merge, `runs.csv` / `stats.csv` | [`sweep`] |
+//! | Teams (`[team]`): the phase law and DCF (eq. T1-T5), the link, the give-way rule, the team's summary | [`team`], [`TeamSummary`], [`TeamLoss`], [`TeamSample`] |
 //!
 //! The scenario format is documented key by key in `docs/scenario-format.md`.
 //!

@@ -3,10 +3,14 @@
 //!
 //! Each sample of a team run (`crate::run`): every member still flying measures its phase
 //! about its reference (the target, or its estimate with `[predictor]`) and broadcasts it
-//! over the [`link`]; each member's coordination law (eq. T2-T5, [`phase`]) turns what
-//! reached it (its neighbours' reports, extrapolated to now) into the airspeed and the
-//! circle its own guidance law flies; the [`separation`] rule then has later members give
-//! way to earlier ones; the [`metrics`] measure the true phases.
+//! over the link (`link.rs`); each member's coordination law (eq. T2-T5, `phase.rs`) turns
+//! what reached it (its neighbours' reports, extrapolated to now) into the airspeed and the
+//! circle its own guidance law flies; the give-way rule (`separation.rs`) then has later
+//! members give way to earlier ones; the metrics (`metrics.rs`) measure the true phases.
+//!
+//! Public here: the validated `[team]` table ([`TeamSettings`] and its parts) and the
+//! summary's [`TeamSummary`](crate::TeamSummary); the scenario format is in
+//! `docs/scenario-format.md`, the equations in `docs/equations.md`.
 
 pub(crate) mod link;
 pub(crate) mod metrics;
