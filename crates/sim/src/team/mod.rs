@@ -9,7 +9,7 @@
 //! members give way to earlier ones; the metrics (`metrics.rs`) measure the true phases.
 //!
 //! Public here: the validated `[team]` table ([`TeamSettings`] and its parts) and the
-//! summary's [`TeamSummary`](crate::TeamSummary); the scenario format is in
+//! summary's [`TeamSummary`]; the scenario format is in
 //! `docs/scenario-format.md`, the equations in `docs/equations.md`.
 
 pub(crate) mod link;
