@@ -235,11 +235,9 @@ pub(crate) fn run_loop(
         let truth = target.state();
         let record = k % every == 0 || k == sim.steps;
         let plan_now = k % sim.planning_every_steps.max(1) == 0;
-        let alive =
-            |team: &Option<TeamRun>, i: usize| team.as_ref().is_none_or(|t| t.alive(i, t_s));
         // Sensing and steering.
-        for (i, u) in uavs.iter_mut().enumerate() {
-            if alive(&team, i) {
+        for u in uavs.iter_mut() {
+            if flying(u.cfg, t_s) {
                 sense(u, scenario, k, t_s, plan_now, truth);
             }
         }
@@ -287,8 +285,8 @@ pub(crate) fn run_loop(
             }
         }
         // Commands.
-        for (i, u) in uavs.iter_mut().enumerate() {
-            if alive(&team, i) {
+        for u in uavs.iter_mut() {
+            if flying(u.cfg, t_s) {
                 command(u, scenario, t_s, plan_now, dt_s);
             }
         }
