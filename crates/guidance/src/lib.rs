@@ -12,7 +12,7 @@
 //! # Flight code: `no_std`, no allocation
 //! Without the default `std` feature the crate is `#![no_std]` and takes its maths from
 //! `libm` (results may then differ from `std`'s in the last bits); `Box<dyn GuidanceLaw>`
-//! and the English run summary ([`plus::ModeTally::sentence`]) need `std`. No law
+//! needs `std`. No law
 //! allocates on its command path (`tests/alloc.rs` flies each for 10^4 samples under a
 //! counting allocator). Stack per command (measured, `tests/it/stack.rs`): at most 2 KB
 //! for every law, with [`TlvfgPlus::command_with`] taking the receding horizon's 31 KB

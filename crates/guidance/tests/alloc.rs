@@ -9,7 +9,6 @@
 //! allocates) while a flight is counted.
 
 use glam::DVec2;
-use standoff_guidance::plus::ModeTally;
 use standoff_guidance::plus::horizon::HorizonScratch;
 use standoff_guidance::{
     GuidanceInput, GuidanceLaw, GuidanceMode, InfeasibleOrbit, Lvfg, OrbitDirection, TPlusLvfg,
@@ -44,12 +43,13 @@ struct Case<'a> {
 }
 
 /// Flies `case` for [`STEPS`] samples from 200 m east, heading north; returns the
-/// allocations, reallocations and bytes allocated inside the loop, and the modes seen.
-fn fly(case: &Case<'_>) -> (usize, usize, usize, ModeTally) {
+/// allocations, reallocations and bytes allocated inside the loop, and the samples in the
+/// mode the case is meant to exercise ([`meant`]).
+fn fly(case: &Case<'_>) -> (usize, usize, usize, usize) {
     let limits = band();
     let mut uav = UavState::new(DVec2::new(200.0, 0.0), 90f64.to_radians(), 14.0);
     let mut target_pos = DVec2::ZERO;
-    let mut modes = ModeTally::default();
+    let mut seen = 0;
     let region = Region::new(GLOBAL);
     for _ in 0..STEPS {
         let input = GuidanceInput {
@@ -61,7 +61,7 @@ fn fly(case: &Case<'_>) -> (usize, usize, usize, ModeTally) {
             dt_s: case.dt_s,
         };
         let cmd = case.law.command(&input);
-        modes.record(cmd.mode);
+        seen += usize::from(meant(case.name, cmd.mode));
         uav.step(&cmd, &limits, case.wind_vel, case.dt_s);
         target_pos += case.dt_s * case.target_vel;
     }
@@ -71,8 +71,19 @@ fn fly(case: &Case<'_>) -> (usize, usize, usize, ModeTally) {
         stats.allocations,
         stats.reallocations,
         stats.bytes_allocated,
-        modes,
+        seen,
     )
+}
+
+/// Whether `mode` is the one the case `name` is meant to exercise.
+fn meant(name: &str, mode: GuidanceMode) -> bool {
+    match name {
+        "tlvfg-plus" | "tlvfg-plus P14" => matches!(mode, GuidanceMode::TurnLimited { .. }),
+        "tlvfg-plus hold" => mode == GuidanceMode::StationKeeping,
+        "tlvfg-plus drift" => mode == GuidanceMode::MinimumDrift,
+        "tlvfg-plus adapt" => matches!(mode, GuidanceMode::RadiusAdapted { .. }),
+        _ => mode == GuidanceMode::Nominal,
+    }
 }
 
 #[test]
@@ -168,12 +179,12 @@ fn no_law_allocates_on_the_command_path() {
     // flight starts, and the counter sees every thread: a flight that counts allocations
     // is flown again, up to twice. An allocating command path shows on every attempt.
     for case in &cases {
-        let (mut allocs, mut reallocs, mut bytes, mut modes) = fly(case);
+        let (mut allocs, mut reallocs, mut bytes, mut seen) = fly(case);
         for _ in 0..2 {
             if (allocs, reallocs, bytes) == (0, 0, 0) {
                 break;
             }
-            (allocs, reallocs, bytes, modes) = fly(case);
+            (allocs, reallocs, bytes, seen) = fly(case);
         }
         assert_eq!(
             (allocs, reallocs, bytes),
@@ -181,16 +192,8 @@ fn no_law_allocates_on_the_command_path() {
             "{}: allocations, reallocations, bytes in {STEPS} commands",
             case.name
         );
-        assert_eq!(modes.total(), STEPS as u64);
         // The flights reach the paths they are meant to exercise.
-        let seen = match case.name {
-            "tlvfg-plus" | "tlvfg-plus P14" => modes.turn_limited,
-            "tlvfg-plus hold" => modes.station_keeping,
-            "tlvfg-plus drift" => modes.minimum_drift,
-            "tlvfg-plus adapt" => modes.radius_adapted,
-            _ => modes.nominal,
-        };
-        assert!(seen > STEPS as u64 / 2, "{}: {modes:?}", case.name);
+        assert!(seen > STEPS / 2, "{}: {seen} of {STEPS}", case.name);
     }
     // tlvfg-plus with the receding horizon's working memory from the caller, made before
     // the loop, and its longest plans (24 samples at dt 0.5 s): no allocation either.

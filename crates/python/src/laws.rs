@@ -17,27 +17,21 @@ use standoff_guidance::{
 use standoff_sim::{Keyed, LawKind};
 
 /// The mode keys, indexed by the codes `command` writes.
-pub const MODE_KEYS: [&str; 5] = [
-    "nominal",
-    "radius-adapted",
-    "turn-limited",
-    "station-keeping",
-    "minimum-drift",
-];
+pub use standoff_sim::MODE_KEYS;
 
 /// The law keys `command` accepts, in the docs' order.
 pub fn law_keys() -> Vec<&'static str> {
     LawKind::ALL.iter().map(|l| l.key()).collect()
 }
 
+/// `mode`'s index in [`MODE_KEYS`]; 255 for a mode without a key there (as the C ABI's
+/// `STANDOFF_MODE_OTHER`).
 fn mode_code(mode: GuidanceMode) -> u8 {
-    match mode {
-        GuidanceMode::Nominal => 0,
-        GuidanceMode::RadiusAdapted { .. } => 1,
-        GuidanceMode::TurnLimited { .. } => 2,
-        GuidanceMode::StationKeeping => 3,
-        GuidanceMode::MinimumDrift => 4,
-    }
+    let key = standoff_sim::mode_key(mode);
+    MODE_KEYS
+        .iter()
+        .position(|k| *k == key)
+        .map_or(u8::MAX, |i| i as u8)
 }
 
 /// One input array, copied out of its buffer: every element, or one value for all

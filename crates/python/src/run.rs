@@ -137,7 +137,7 @@ fn columns(result: &RunResult) -> Vec<(String, Column)> {
         if modes {
             cols.push((
                 name("mode"),
-                Column::Str(t.uav(i).map(|u| u.mode.key()).collect()),
+                Column::Str(t.uav(i).map(|u| standoff_sim::mode_key(u.mode)).collect()),
             ));
         }
         if team {

@@ -462,11 +462,10 @@ impl Guard {
                 speed_m_s,
             } => (heading_rad, speed_m_s),
         };
-        GuidanceCommand {
-            heading_rad,
-            speed_m_s,
-            ..nominal
-        }
+        let mut cmd = nominal;
+        cmd.heading_rad = heading_rad;
+        cmd.speed_m_s = speed_m_s;
+        cmd
     }
 
     /// Moves a loop escape's cursor on once its heading is reached; whether it moved.
@@ -590,12 +589,7 @@ impl Guard {
         exact_below: f64,
     ) -> f64 {
         let mut s = state;
-        let dummy = GuidanceCommand {
-            heading_rad: 0.0,
-            speed_m_s: 0.0,
-            feasible: true,
-            mode: Default::default(),
-        };
+        let dummy = GuidanceCommand::new(0.0, 0.0);
         // Loop: entry, then `period` steps that each reach their heading.
         let period = match e.terminal {
             Terminal::Loop(l) => self.loops[l].headings_rad.len(),
@@ -777,12 +771,7 @@ mod tests {
                 ]);
                 let mut g = Guard::new(uav(), wind, 1.0);
                 let mut s = UavState::new(DVec2::ZERO, 0.0, 14.0);
-                let straight = GuidanceCommand {
-                    heading_rad: 0.0,
-                    speed_m_s: 14.0,
-                    feasible: true,
-                    mode: Default::default(),
-                };
+                let straight = GuidanceCommand::new(0.0, 14.0);
                 let mut worst = f64::INFINITY;
                 for k in 0..200 {
                     let (cmd, _) = g.filter(&f, k as f64, s, straight);
@@ -807,12 +796,7 @@ mod tests {
         let f = field(vec![Obstacle::circle(DVec2::ZERO, 60.0).unwrap()]);
         let mut g = Guard::new(uav(), DVec2::ZERO, 1.0);
         let s = UavState::new(DVec2::new(10.0, 0.0), 0.0, 14.0);
-        let cmd = GuidanceCommand {
-            heading_rad: 0.0,
-            speed_m_s: 14.0,
-            feasible: true,
-            mode: Default::default(),
-        };
+        let cmd = GuidanceCommand::new(0.0, 14.0);
         g.filter(&f, 0.0, s, cmd);
         assert_eq!(g.unguarded, Some((0.0, Unguarded::Start)));
     }

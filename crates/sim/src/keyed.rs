@@ -75,6 +75,9 @@ impl Keyed for InfeasibleOrbit {
             Self::RecedingHorizon => "receding-horizon",
             Self::TurnLimited => "turn-limited",
             Self::AdaptRadius => "adapt-radius",
+            // A choice `standoff-guidance` added after `ALL` (the enum is
+            // `#[non_exhaustive]`): never decoded from a file, so never written either.
+            _ => "unknown",
         }
     }
 }

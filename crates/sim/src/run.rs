@@ -62,7 +62,7 @@ struct UavRun<'a> {
     rng: Pcg64,
     acc: MetricsAcc,
     /// Guidance modes seen (tlvfg-plus reports its fallbacks, see its summary sentence).
-    modes: standoff_guidance::plus::ModeTally,
+    modes: crate::modes::ModeTally,
     tracker: Option<Tracker>,
     avoider: Option<Avoider>,
     /// With obstacles: the guard that keeps a verified escape (see [`crate::guard`]).
@@ -109,12 +109,7 @@ impl Default for Decision {
             law_wind: DVec2::ZERO,
             look: None,
             shape: None,
-            cmd: GuidanceCommand {
-                heading_rad: 0.0,
-                speed_m_s: 0.0,
-                feasible: true,
-                mode: Default::default(),
-            },
+            cmd: GuidanceCommand::new(0.0, 0.0),
             reference_pos: DVec2::ZERO,
             avoiding: false,
         }

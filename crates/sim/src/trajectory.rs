@@ -377,7 +377,7 @@ pub fn trajectory_csv(result: &RunResult) -> String {
             }
             if modes {
                 out.push(',');
-                out.push_str(u.mode.key());
+                out.push_str(crate::mode_key(u.mode));
             }
             if team {
                 let ts = u.team;

@@ -49,7 +49,11 @@ pub struct GuidanceInput {
 }
 
 /// A guidance law's output for one sample.
+///
+/// `#[non_exhaustive]`: a later version may report more (the fields stay readable and
+/// writable); build one with [`GuidanceCommand::new`].
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct GuidanceCommand {
     /// Desired heading (rad, CCW from east, in (-pi, pi]); always finite. The UAV turns
     /// toward it by at most its turn-rate limit ([`UavState::step`]).
@@ -65,11 +69,33 @@ pub struct GuidanceCommand {
     pub mode: GuidanceMode,
 }
 
+impl GuidanceCommand {
+    /// A feasible [`GuidanceMode::Nominal`] command to fly `heading_rad` (rad, CCW from
+    /// east) at `speed_m_s` (m/s), taken as given (no wrapping or clamping: that is
+    /// [`UavState::step`]'s).
+    ///
+    /// ```
+    /// use standoff_guidance::{GuidanceCommand, GuidanceMode};
+    /// let cmd = GuidanceCommand::new(0.5, 14.0);
+    /// assert!(cmd.feasible && cmd.mode == GuidanceMode::Nominal);
+    /// ```
+    pub fn new(heading_rad: f64, speed_m_s: f64) -> Self {
+        Self {
+            heading_rad,
+            speed_m_s,
+            feasible: true,
+            mode: GuidanceMode::Nominal,
+        }
+    }
+}
+
 /// What a guidance law is doing at one sample (reported in [`GuidanceCommand::mode`]).
 ///
 /// The paper's laws always report [`GuidanceMode::Nominal`]; [`crate::TlvfgPlus`] reports
 /// how it handles a standoff orbit that cannot be flown (see [`crate::plus`]).
+/// `#[non_exhaustive]`: a later version may add modes, so a `match` needs a `_` arm.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[non_exhaustive]
 pub enum GuidanceMode {
     /// Flying the requested standoff orbit (or approaching it).
     #[default]
@@ -95,20 +121,6 @@ pub enum GuidanceMode {
     /// Drift faster than the maximum airspeed (or no turn capability): heading into it
     /// at full speed, the range growing at the physical minimum `|drift| - speed_max`.
     MinimumDrift,
-}
-
-impl GuidanceMode {
-    /// Short key for outputs: `nominal`, `radius-adapted`, `turn-limited`,
-    /// `station-keeping`, `minimum-drift`.
-    pub fn key(&self) -> &'static str {
-        match self {
-            Self::Nominal => "nominal",
-            Self::RadiusAdapted { .. } => "radius-adapted",
-            Self::TurnLimited { .. } => "turn-limited",
-            Self::StationKeeping => "station-keeping",
-            Self::MinimumDrift => "minimum-drift",
-        }
-    }
 }
 
 /// A guidance law: a field of desired relative-velocity directions around the target

@@ -15,7 +15,9 @@ use crate::{GuidanceCommand, GuidanceInput, GuidanceLaw, OrbitDirection};
 /// overshoots along the tangent line. With [`TangentAim::TangentPoint`] (the paper) the
 /// sampled orbit settles into a two-cycle whose phase depends on the approach, and its
 /// ASB lies between [`crate::asb_bound_tlvfg`] and a larger value (see [`crate::prop3`]).
+/// `#[non_exhaustive]`: a later version may add aims.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[non_exhaustive]
 pub enum TangentAim {
     /// The paper's TVFG: always aim straight at the tangent point (eq. 6-7).
     #[default]

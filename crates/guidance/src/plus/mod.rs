@@ -168,7 +168,6 @@
 //! grows). A (P15) hold reports `StationKeeping` whichever start won. At
 //! `D = v_max` station keeping and minimum drift coincide (`a = -d` at `v_max`), and the
 //! station lies on the circle the orbit would fly.
-//! [`report::ModeTally`] counts the modes of a run and words the summary sentence.
 //!
 //! # Not done
 //! - The nominal orbit is not refined by (P15): it keeps the chord-midpoint polygon and its
@@ -185,7 +184,6 @@ pub mod fallback;
 pub mod horizon;
 pub mod orbit;
 mod phase_table;
-pub mod report;
 
 use glam::DVec2;
 
@@ -197,7 +195,6 @@ use crate::{
 pub use air::{AirSolution, air_for_rel_vel};
 pub use fallback::{minimum_drift, station_keeping};
 pub use orbit::{OrbitPlan, forward_orbit_radius_bound_m, orbit_turn_ratio, plan_orbit};
-pub use report::ModeTally;
 
 /// `tlvfg-plus`: T+LVFG with speed schedule (P7), feasibility check (P8), a turn-limited
 /// orbit (P15 receding-horizon by default, or P14) or radius adaptation (P8) for an
@@ -234,7 +231,9 @@ pub struct TlvfgPlus {
 
 /// What [`TlvfgPlus`] flies when the requested circle needs more heading rate than the
 /// UAV has while the drift is below `v_min` (eq. P8-P9, P14, P15).
+/// `#[non_exhaustive]`: a later version may add choices.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[non_exhaustive]
 pub enum InfeasibleOrbit {
     /// (P15) The (P14) pattern refined each sample by a receding-horizon plan of the next
     /// [`horizon::full_turn_steps`] samples that keeps the sampled range nearest the

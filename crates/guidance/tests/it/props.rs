@@ -165,7 +165,7 @@ proptest! {
     ) {
         let limits = UavLimits { speed_min_m_s: 5.0, speed_max_m_s: 30.0, turn_rate_max_rad_s: wmax, min_turn_radius_m: None };
         let mut uav = UavState::new(pos, heading, speed);
-        let cmd = standoff_guidance::GuidanceCommand { heading_rad: cmd_heading, speed_m_s: speed, feasible: true, mode: Default::default() };
+        let cmd = standoff_guidance::GuidanceCommand::new(cmd_heading, speed);
         uav.step(&cmd, &limits, wind, dt);
         let turned = standoff_geometry::angle_diff(heading, uav.heading_rad).abs();
         prop_assert!(turned <= wmax * dt + 1e-9);

@@ -119,11 +119,9 @@ pub(crate) fn give_way(
         let mut best: Option<(f64, GuidanceCommand, Motion)> = None;
         for (hi, &heading) in headings.iter().enumerate() {
             for (si, &speed) in speeds.iter().enumerate() {
-                let cand = GuidanceCommand {
-                    heading_rad: wrap_angle(heading),
-                    speed_m_s: speed,
-                    ..cmd
-                };
+                let mut cand = cmd;
+                cand.heading_rad = wrap_angle(heading);
+                cand.speed_m_s = speed;
                 let motion = predicted(m.state, &cand, &m.limits, wind_vel, dt_s);
                 // Kept over the look-ahead: the least change (candidates are in order of
                 // change); else kept over the next step: the most distance ahead; else the
@@ -200,12 +198,7 @@ mod tests {
                 alive: true,
             },
         ];
-        let straight = |heading_rad| GuidanceCommand {
-            heading_rad,
-            speed_m_s: 14.0,
-            feasible: true,
-            mode: Default::default(),
-        };
+        let straight = |heading_rad| GuidanceCommand::new(heading_rad, 14.0);
         let mut cmds = [straight(0.0), straight(std::f64::consts::PI)];
         let mut scratch = Vec::new();
         let n = give_way(&members, &mut cmds, DVec2::ZERO, 1.0, 10.0, &mut scratch);
