@@ -17,8 +17,7 @@ use std::hint::black_box;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec2;
 use standoff_benches::{LAWS, fixed_guidance_input, guidance_inputs, law, plus_inputs};
-use standoff_guidance::plus::horizon::HorizonScratch;
-use standoff_guidance::{GuidanceLaw, InfeasibleOrbit, OrbitDirection, TlvfgPlus};
+use standoff_guidance::{GuidanceLaw, HorizonScratch, InfeasibleOrbit, OrbitDirection, TlvfgPlus};
 
 fn bench_guidance(c: &mut Criterion) {
     let inputs = guidance_inputs(1024);

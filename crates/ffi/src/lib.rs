@@ -26,10 +26,9 @@
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use glam::DVec2;
-use standoff_guidance::plus::horizon::HorizonScratch;
 use standoff_guidance::{
-    GuidanceCommand, GuidanceInput, GuidanceLaw, GuidanceMode, InfeasibleOrbit, Lvfg,
-    OrbitDirection, TPlusLvfg, TlvfgPlus, Tvfg, UavLimits, UavState,
+    GuidanceCommand, GuidanceInput, GuidanceLaw, GuidanceMode, HorizonScratch, InfeasibleOrbit,
+    Lvfg, OrbitDirection, TPlusLvfg, TlvfgPlus, Tvfg, UavLimits, UavState,
 };
 
 /// Law kind: LVFG, the Lyapunov vector field (paper eq. 3-4).

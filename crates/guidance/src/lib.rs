@@ -1,5 +1,27 @@
 //! Vector field guidance (LVFG, TVFG, T+LVFG) for fixed-wing UAV standoff tracking.
 //!
+//! Each control step a law turns the UAV state relative to the target, the target's
+//! velocity and the wind into a heading and airspeed command:
+//! ```
+//! use glam::DVec2;
+//! use standoff_guidance::{GuidanceInput, GuidanceLaw, OrbitDirection, TPlusLvfg};
+//! use standoff_guidance::{UavLimits, UavState};
+//!
+//! let law = TPlusLvfg::new(40.0, OrbitDirection::Ccw); // 40 m orbit, counter-clockwise
+//! let limits = UavLimits::constant_speed(14.0, 30f64.to_radians()); // 14 m/s, 30 deg/s
+//! let mut uav = UavState::new(DVec2::new(300.0, 0.0), 0.0, 14.0); // ENU, m, rad, m/s
+//! let (target_vel, wind_vel, dt_s) = (DVec2::new(2.0, 0.0), DVec2::new(0.0, 3.0), 0.5);
+//! let mut target_pos = DVec2::ZERO;
+//! for _ in 0..2000 {
+//!     let rel_pos = uav.pos - target_pos; // from the estimator, in flight
+//!     let input = GuidanceInput { rel_pos, target_vel, wind_vel, uav, limits, dt_s };
+//!     let cmd = law.command(&input); // cmd.heading_rad, cmd.speed_m_s to the autopilot
+//!     uav.step(&cmd, &limits, wind_vel, dt_s); // the airframe (a simulation here)
+//!     target_pos += dt_s * target_vel;
+//! }
+//! assert!(((uav.pos - target_pos).length() - 40.0).abs() < 2.0); // on the orbit
+//! ```
+//!
 //! The three laws of the paper's section 2 fly a sampled unicycle UAV (eq. 2) onto a
 //! standoff orbit about a ground target, compensating wind and target motion (eq. 9-10);
 //! Prop. 3 gives their steady-state bias in closed form.
@@ -9,15 +31,36 @@
 //! Everything is `f64` + [`glam::DVec2`]; no function panics or returns NaN for any input
 //! (degenerate input has a documented result).
 //!
+//! # Public API
+//! 26 items, all at the root (the modules are private; `tests/it/api.rs` checks this list
+//! against the crate's exports):
+//!
+//! | Group | Items |
+//! |---|---|
+//! | The control loop | [`GuidanceLaw`], [`GuidanceInput`], [`GuidanceCommand`], [`GuidanceMode`], [`OrbitDirection`], [`UavState`], [`UavLimits`] |
+//! | The laws | [`Lvfg`], [`Tvfg`], [`TPlusLvfg`], [`TlvfgPlus`], [`Npfg`], [`L1`] |
+//! | Their options | [`TangentAim`], [`InfeasibleOrbit`], [`HorizonScratch`], [`NpfgParams`], [`L1Params`] |
+//! | The wind triangle | [`solve_heading`], [`HeadingSolution`], [`follow_course`] |
+//! | Orbit analysis | [`asb_bound_tlvfg`], [`asb_lvfg`], [`orbit_feasible`], [`min_orbit_radius_m`], [`forward_orbit_radius_bound_m`] |
+//!
+//! [`GuidanceMode`], [`GuidanceCommand`], [`TangentAim`], [`InfeasibleOrbit`] and the
+//! baselines' parameter and output types are `#[non_exhaustive]`: a later version may
+//! add a mode, a field or a choice without breaking a `match` or a constructor call
+//! ([`GuidanceCommand::new`]). [`GuidanceInput`] and [`UavLimits`] stay plain records
+//! that a control loop fills each step. The receding-horizon solver, the orbit planner and
+//! the fallbacks of [`TlvfgPlus`] are private: flight code reaches them through the law.
+//! Scenario-file words and run summaries are the simulator's (`standoff-sim`).
+//!
 //! # Flight code: `no_std`, no allocation
 //! Without the default `std` feature the crate is `#![no_std]` and takes its maths from
 //! `libm` (results may then differ from `std`'s in the last bits); `Box<dyn GuidanceLaw>`
-//! needs `std`. No law
-//! allocates on its command path (`tests/alloc.rs` flies each for 10^4 samples under a
-//! counting allocator). Stack per command (measured, `tests/it/stack.rs`): at most 2 KB
-//! for every law, with [`TlvfgPlus::command_with`] taking the receding horizon's 31 KB
-//! working memory from the caller (through [`GuidanceLaw::command`] it is on the stack).
-//! Frames, units and what an autopilot must convert: `docs/flight-integration.md`.
+//! needs `std`. No law allocates on its command path (`tests/alloc.rs` flies each for
+//! 10^4 samples under a counting allocator). Stack per command (measured,
+//! `tests/it/stack.rs`): at most 2 KB for every law (the test's bound is 8 KB), with
+//! [`TlvfgPlus::command_with`]
+//! taking the receding horizon's 31 KB working memory ([`HorizonScratch`]) from the
+//! caller (through [`GuidanceLaw::command`] it is on the stack). Frames, units and what an
+//! autopilot must convert: `docs/flight-integration.md`.
 //!
 //! # Catalogue
 //! | Item | What | Paper |
@@ -28,20 +71,19 @@
 //! | [`TPlusLvfg`] | TVFG outside the circle, LVFG inside and on it | section 2.3 |
 //! | [`TangentAim`] | paper tangent aim, or the sample-aware chord-midpoint aim | Prop. 3(i) |
 //! | [`GuidanceLaw`], [`GuidanceMode`] | the common trait: `field`, `command`, `radius_m`; the mode each command reports | |
-//! | [`TlvfgPlus`] ([`plus`]) | `tlvfg-plus`, not in the paper: speed schedule, orbit feasibility, turn-limited orbit or radius adaptation, curvature feed-forward, station keeping, minimum drift | eq. P1-P14 |
-//! | [`plus::horizon`] | receding-horizon plan of the sampled range over one full turn, refining the turn-limited orbit and the hold | eq. P15 |
-//! | [`wind::solve_heading`], [`wind::follow_course`], [`wind::relative_velocity`] | wind triangle in the target-relative frame, best effort when infeasible | eq. 9-10 |
-//! | [`asb_bound_tlvfg`], [`asb_lvfg`] | average steady-state bias in closed form | Prop. 3(i), (ii) |
-//! | [`orbit_feasible`], [`min_orbit_radius_m`] | can the turn limit hold the orbit at all? | eq. 2 |
-//! | [`Npfg`], [`L1`] ([`baseline`]) | baselines, not in the paper: PX4's NPFG and ArduPilot's L1 loiter about the target, lateral acceleration flown as a turn rate | Stastny and Siegwart 2019; Park, Deyst and How 2004 |
+//! | [`TlvfgPlus`], [`InfeasibleOrbit`], [`HorizonScratch`] | `tlvfg-plus`, not in the paper: speed schedule, orbit feasibility, a receding-horizon plan of the sampled range (or the smallest feasible circle) for an orbit the turn limit cannot hold, curvature feed-forward, station keeping, minimum drift, never worse than T+LVFG when told the cruise speed | its own equations, on [`TlvfgPlus`] |
+//! | [`solve_heading`], [`follow_course`] | wind triangle in the target-relative frame, best effort when infeasible | eq. 9-10 |
+//! | [`asb_bound_tlvfg`], [`asb_lvfg`] | average steady-state bias (ASB) in closed form | Prop. 3(i), (ii) |
+//! | [`orbit_feasible`], [`min_orbit_radius_m`], [`forward_orbit_radius_bound_m`] | can the turn limit hold the orbit at all, without and with drift? | eq. 2 |
+//! | [`Npfg`], [`L1`] | baselines, not in the paper: PX4's NPFG and ArduPilot's L1 loiter about the target, lateral acceleration flown as a turn rate | Stastny and Siegwart 2019; Park, Deyst and How 2004 |
 //!
 //! # The sampled loop
 //! Each sample the law turns the UAV state relative to the target into a
 //! [`GuidanceCommand`] (heading solved from the wind triangle so that the relative velocity
 //! `V (cos theta, sin theta) + wind - target_vel` points along the field), and
 //! [`UavState::step`] turns toward it by at most `w_lim dt` and then moves straight for
-//! `dt`. This is the model behind Prop. 3 ([`prop3`] derives both formulas and notes where
-//! the paper is wrong).
+//! `dt`. This is the model behind Prop. 3 ([`asb_bound_tlvfg`] derives both formulas and
+//! notes where the paper is wrong).
 //!
 //! # Where the paper is wrong or loose
 //! - Eq. 6 as printed gives the direction from the tangent point to the UAV (and only
@@ -50,9 +92,9 @@
 //!   orbits (negative discriminant); [`asb_lvfg`] uses the trigonometric form.
 //! - Prop. 3(i) is not an upper bound for the paper's T+LVFG: the sampled orbit is a
 //!   two-cycle set by the approach phase, and its bias is *at least* the formula
-//!   ([`prop3`]); [`TangentAim::ChordMidpoint`] attains it from every start.
+//!   ([`asb_bound_tlvfg`]); [`TangentAim::ChordMidpoint`] attains it from every start.
 //!
-//! # Example
+//! # Example: Prop. 3
 //! Fly LVFG and T+LVFG around a stationary target and compare the measured steady-state
 //! bias with Prop. 3:
 //! ```
@@ -91,23 +133,25 @@
 
 #![cfg_attr(not(feature = "std"), no_std)]
 
-pub mod baseline;
-pub mod field;
+mod baseline;
+mod field;
 mod math;
-pub mod plus;
-pub mod prop3;
-pub mod uav;
-pub mod wind;
+mod plus;
+mod prop3;
+mod uav;
+mod wind;
 
-pub use baseline::l1::L1;
-pub use baseline::npfg::Npfg;
+pub use baseline::l1::{L1, L1Params};
+pub use baseline::npfg::{Npfg, NpfgParams};
 pub use field::lvfg::Lvfg;
 pub use field::tplus::TPlusLvfg;
 pub use field::tvfg::{TangentAim, Tvfg};
 pub use field::{GuidanceCommand, GuidanceInput, GuidanceLaw, GuidanceMode, OrbitDirection};
-pub use plus::{InfeasibleOrbit, TlvfgPlus};
+pub use plus::horizon::HorizonScratch;
+pub use plus::{InfeasibleOrbit, TlvfgPlus, forward_orbit_radius_bound_m};
 pub use prop3::{asb_bound_tlvfg, asb_lvfg, min_orbit_radius_m, orbit_feasible};
 pub use uav::{UavLimits, UavState};
+pub use wind::{HeadingSolution, follow_course, solve_heading};
 
 /// The README's example, compiled and run as a doctest.
 #[cfg(doctest)]

@@ -1,41 +1,7 @@
 //! Proposition 3: closed-form average steady-state bias (ASB) of T+LVFG and LVFG, and
 //! the turn-limit feasibility of an orbit.
 //!
-//! # The sampled model behind Prop. 3
-//! With the heading-then-move step ([`crate::UavState::step`]) a UAV following a field
-//! moves, per sample, along a chord of length `L = V * dt` in the field direction taken
-//! at the start of the chord. Both formulas assume the turn-rate limit does not bind in
-//! the steady state: the heading turns by `2 asin(L / (2 r))` per sample on the LVFG
-//! orbit of radius `r` and by `2 atan(L / (2 R))` on the T+LVFG polygon, and neither may
-//! exceed `w_lim dt`. The T+LVFG condition holds whenever [`orbit_feasible`] does
-//! (`2 atan(L / 2R) < L / R <= w_lim dt`); on the grid of issue 2 the largest turns are
-//! 38.7 deg (LVFG) and 50 deg (T+LVFG) per sample against 60 deg, at R = 30 m, dt = 2 s.
-//!
-//! * **LVFG (ii).** A chord of length `L` starting and ending at radius `r` makes the
-//!   angle `asin(L / (2 r))` inward with the tangent. LVFG's field (eq. 3-4) points
-//!   inward at `asin((r^2 - R^2) / (r^2 + R^2))`. The steady state is the radius where
-//!   both agree: `2 r (r^2 - R^2) = L (r^2 + R^2)`, i.e. the cubic
-//!   `r^3 - (L/2) r^2 - R^2 r - (L/2) R^2 = 0`. With `r = t + L/6` it becomes
-//!   `t^3 + 3 p t + 2 q = 0` with exactly the paper's `p = -L^2/36 - R^2/3` and
-//!   `q = -L^3/216 - L R^2/3`, so Prop. 3(ii) is Cardano's formula for this cubic and
-//!   the paper's coefficients are right. Its discriminant `q^2 + p^3` is negative (three
-//!   real roots) whenever `R > sqrt((11 + 5 sqrt 5) / 8) L ~ 1.665 L`, i.e. for all
-//!   realistic orbits (R = 40 m, L = 14 m: `q^2 + p^3 ~ -1.0e8`), and the printed formula
-//!   then takes the square root of a negative number, so it cannot be evaluated in real
-//!   arithmetic. [`asb_lvfg`] uses the trigonometric form of the largest root there and
-//!   the printed real Cardano form only where the discriminant is non-negative.
-//! * **T+LVFG (i).** Outside the circle T+LVFG aims at the tangent point (eq. 5-7). If
-//!   each chord touches the circle at its midpoint, the samples sit on the circle of
-//!   radius `sqrt(R^2 + L^2/4)`, the paper's expression. But with the tangent point
-//!   `d` ahead of the UAV (`0 < d < L`) the chord passes it and the next tangent point
-//!   is `L - d` ahead: the sampled orbit is a two-cycle of tangent distances `d, L - d`
-//!   whose phase `d` comes from the approach, with mean bias
-//!   `(sqrt(R^2 + d^2) + sqrt(R^2 + (L - d)^2)) / 2 - R >= sqrt(R^2 + L^2/4) - R`
-//!   (cycles whose turn `2 atan(max(d, L - d) / R)` exceeds `w_lim dt` cannot persist, so
-//!   the turn limit trims the upper end; `(sqrt(R^2 + L^2) - R) / 2` bounds it). So, unlike the paper's
-//!   "bounded by", [`asb_bound_tlvfg`] is the *smallest* steady-state ASB of the paper's
-//!   T+LVFG, reached only for a symmetric phase. See [`crate::TangentAim`] for the
-//!   sample-aware aim that always reaches it.
+//! The derivation is documented on [`asb_bound_tlvfg`].
 
 use crate::UavLimits;
 use crate::math::{acos, cbrt, cos, hypot, sqrt};
@@ -54,7 +20,7 @@ fn sanitize(radius_m: f64, speed_m_s: f64, dt_s: f64) -> (f64, f64) {
 /// midpoint (m).
 ///
 /// The paper calls this a bound; for the paper's T+LVFG it is the *least* ASB over the
-/// approach phase (see the [module docs](self)). Computed as
+/// approach phase (derivation below). Computed as
 /// `(L^2/4) / (sqrt(R^2 + L^2/4) + R)` (no cancellation for large `R`).
 ///
 /// Edges: NaN or negative inputs count as 0; `R = 0` gives `L/2`; an infinite `L`
@@ -64,6 +30,42 @@ fn sanitize(radius_m: f64, speed_m_s: f64, dt_s: f64) -> (f64, f64) {
 /// let b = standoff_guidance::asb_bound_tlvfg(40.0, 14.0, 1.0);
 /// assert!((b - 0.6079).abs() < 1e-4);
 /// ```
+///
+/// # The sampled model behind Prop. 3
+/// With the heading-then-move step ([`crate::UavState::step`]) a UAV following a field
+/// moves, per sample, along a chord of length `L = V * dt` in the field direction taken
+/// at the start of the chord. Both formulas assume the turn-rate limit does not bind in
+/// the steady state: the heading turns by `2 asin(L / (2 r))` per sample on the LVFG
+/// orbit of radius `r` and by `2 atan(L / (2 R))` on the T+LVFG polygon, and neither may
+/// exceed `w_lim dt`. The T+LVFG condition holds whenever [`orbit_feasible`] does
+/// (`2 atan(L / 2R) < L / R <= w_lim dt`); on the grid of issue 2 the largest turns are
+/// 38.7 deg (LVFG) and 50 deg (T+LVFG) per sample against 60 deg, at R = 30 m, dt = 2 s.
+///
+/// * **LVFG (ii).** A chord of length `L` starting and ending at radius `r` makes the
+///   angle `asin(L / (2 r))` inward with the tangent. LVFG's field (eq. 3-4) points
+///   inward at `asin((r^2 - R^2) / (r^2 + R^2))`. The steady state is the radius where
+///   both agree: `2 r (r^2 - R^2) = L (r^2 + R^2)`, i.e. the cubic
+///   `r^3 - (L/2) r^2 - R^2 r - (L/2) R^2 = 0`. With `r = t + L/6` it becomes
+///   `t^3 + 3 p t + 2 q = 0` with exactly the paper's `p = -L^2/36 - R^2/3` and
+///   `q = -L^3/216 - L R^2/3`, so Prop. 3(ii) is Cardano's formula for this cubic and
+///   the paper's coefficients are right. Its discriminant `q^2 + p^3` is negative (three
+///   real roots) whenever `R > sqrt((11 + 5 sqrt 5) / 8) L ~ 1.665 L`, i.e. for all
+///   realistic orbits (R = 40 m, L = 14 m: `q^2 + p^3 ~ -1.0e8`), and the printed formula
+///   then takes the square root of a negative number, so it cannot be evaluated in real
+///   arithmetic. [`asb_lvfg`] uses the trigonometric form of the largest root there and
+///   the printed real Cardano form only where the discriminant is non-negative.
+/// * **T+LVFG (i).** Outside the circle T+LVFG aims at the tangent point (eq. 5-7). If
+///   each chord touches the circle at its midpoint, the samples sit on the circle of
+///   radius `sqrt(R^2 + L^2/4)`, the paper's expression. But with the tangent point
+///   `d` ahead of the UAV (`0 < d < L`) the chord passes it and the next tangent point
+///   is `L - d` ahead: the sampled orbit is a two-cycle of tangent distances `d, L - d`
+///   whose phase `d` comes from the approach, with mean bias
+///   `(sqrt(R^2 + d^2) + sqrt(R^2 + (L - d)^2)) / 2 - R >= sqrt(R^2 + L^2/4) - R`
+///   (cycles whose turn `2 atan(max(d, L - d) / R)` exceeds `w_lim dt` cannot persist, so
+///   the turn limit trims the upper end; `(sqrt(R^2 + L^2) - R) / 2` bounds it). So, unlike the paper's
+///   "bounded by", [`asb_bound_tlvfg`] is the *smallest* steady-state ASB of the paper's
+///   T+LVFG, reached only for a symmetric phase. See [`crate::TangentAim`] for the
+///   sample-aware aim that always reaches it.
 pub fn asb_bound_tlvfg(radius_m: f64, speed_m_s: f64, dt_s: f64) -> f64 {
     let (r, l) = sanitize(radius_m, speed_m_s, dt_s);
     if l == 0.0 {

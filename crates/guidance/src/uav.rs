@@ -119,7 +119,7 @@ impl UavState {
     /// use standoff_guidance::{GuidanceCommand, UavLimits, UavState};
     /// let limits = UavLimits::constant_speed(10.0, 0.5);
     /// let mut uav = UavState::new(DVec2::ZERO, 0.0, 10.0);
-    /// let cmd = GuidanceCommand { heading_rad: 3.0, speed_m_s: 10.0, feasible: true, mode: Default::default() };
+    /// let cmd = GuidanceCommand::new(3.0, 10.0);
     /// uav.step(&cmd, &limits, DVec2::ZERO, 1.0);
     /// assert!((uav.heading_rad - 0.5).abs() < 1e-12); // turn limited to 0.5 rad
     /// assert!((uav.pos - 10.0 * DVec2::new(0.5f64.cos(), 0.5f64.sin())).length() < 1e-12);

@@ -10,13 +10,7 @@ use standoff_geometry::{angle_of, heading_vec, wrap_angle};
 
 /// Relative velocity of the UAV with respect to the target (eq. 9-10):
 /// `V (cos theta, sin theta) + wind_vel - target_vel`, with `air_vel = V (cos theta, sin theta)`.
-///
-/// ```
-/// use glam::DVec2;
-/// use standoff_guidance::wind::relative_velocity;
-/// let v = relative_velocity(DVec2::new(14.0, 0.0), DVec2::new(0.0, 3.0), DVec2::new(4.0, 0.0));
-/// assert_eq!(v, DVec2::new(10.0, 3.0));
-/// ```
+#[cfg(test)]
 pub fn relative_velocity(air_vel: DVec2, wind_vel: DVec2, target_vel: DVec2) -> DVec2 {
     air_vel + wind_vel - target_vel
 }
@@ -62,7 +56,7 @@ pub struct HeadingSolution {
 ///
 /// ```
 /// use glam::DVec2;
-/// use standoff_guidance::wind::solve_heading;
+/// use standoff_guidance::solve_heading;
 /// // Fly north at 10 m/s air speed in a 6 m/s west-to-east wind: crab to the north-west.
 /// let sol = solve_heading(DVec2::Y, DVec2::new(6.0, 0.0), 10.0, 0.0);
 /// assert!(sol.feasible);
@@ -353,5 +347,15 @@ mod tests {
         let sol = solve_heading(DVec2::Y, DVec2::new(6e150, 0.0), 1e151, 0.0);
         assert!(sol.feasible);
         assert_abs_diff_eq!(sol.rel_vel.y / 8e150, 1.0, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn relative_velocity_adds_wind_and_subtracts_target() {
+        let v = relative_velocity(
+            DVec2::new(14.0, 0.0),
+            DVec2::new(0.0, 3.0),
+            DVec2::new(4.0, 0.0),
+        );
+        assert_eq!(v, DVec2::new(10.0, 3.0));
     }
 }

@@ -9,10 +9,9 @@
 //! allocates) while a flight is counted.
 
 use glam::DVec2;
-use standoff_guidance::plus::horizon::HorizonScratch;
 use standoff_guidance::{
-    GuidanceInput, GuidanceLaw, GuidanceMode, InfeasibleOrbit, Lvfg, OrbitDirection, TPlusLvfg,
-    TangentAim, TlvfgPlus, Tvfg, UavLimits, UavState,
+    GuidanceInput, GuidanceLaw, GuidanceMode, HorizonScratch, InfeasibleOrbit, Lvfg,
+    OrbitDirection, TPlusLvfg, TangentAim, TlvfgPlus, Tvfg, UavLimits, UavState,
 };
 use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
 use std::alloc::System;

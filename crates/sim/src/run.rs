@@ -33,9 +33,7 @@
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
-use standoff_guidance::UavLimits;
-use standoff_guidance::wind::follow_course;
-use standoff_guidance::{GuidanceCommand, GuidanceInput, GuidanceLaw};
+use standoff_guidance::{GuidanceCommand, GuidanceInput, GuidanceLaw, UavLimits, follow_course};
 
 use crate::RunResult;
 use crate::avoid::{Aim, Avoider};

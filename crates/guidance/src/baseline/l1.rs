@@ -2,33 +2,7 @@
 //! new nonlinear guidance logic for trajectory tracking", AIAA GNC 2004) about the
 //! target's current position.
 //!
-//! # The law (one sample)
-//! With `sigma = +1` counter-clockwise, `p` the UAV position minus the circle centre,
-//! `u = p / |p|` (the ground velocity direction, else the heading, within 0.1 m of the
-//! centre), ground velocity `v_g` and ground speed `|v_g| >= 1`:
-//!
-//! - gains of the circle's PD loop `w = 2 pi / T`, `K_x = w^2`, `K_v = 2 zeta w`; L1 gain
-//!   `K_L1 = 4 zeta^2` and distance `L1 = zeta T |v_g| / pi` (Park et al. eq. 1 with the
-//!   period and damping of their linearisation, section 2.2);
-//! - **capture** (Park et al. eq. 1, `a = 2 V^2 sin(eta) / L1` generalised by `K_L1`):
-//!   `eta = atan2(u x v_g, -(v_g . u))` clamped to +-pi/2, `a_cap = K_L1 |v_g|^2 sin(eta) / L1`
-//!   (ArduPilot's `_prevent_indecision` keeps the previous sign of `eta` when it flips
-//!   beyond 0.9 pi while the UAV heads more than 120 degrees away from the centre);
-//! - **circle**: radial error `x = |p| - R` and rate `x_dot = v_g . u`, PD term
-//!   `K_x x + K_v x_dot` (not below 0 while flying the wrong way round and outbound),
-//!   centripetal term `v_t^2 / max(R / 2, R + x)` with `v_t = sigma (u x v_g)`, so
-//!   `a_circ = sigma (PD + v_t^2 / max(R / 2, R + x))`;
-//! - outside the circle the law flies `a_cap` while `sigma a_cap < sigma a_circ`, else
-//!   `a_circ` (ArduPilot's seamless switch-over).
-//!
-//! `a` (positive to the left) becomes a turn rate (module [`crate::baseline`]); the
-//! airspeed stays the UAV's current one (TECS holds the cruise speed, L1 does not set
-//! it). ArduPilot's frame is north-east with clockwise positive; in east-north with
-//! counter-clockwise positive the same formulas hold term by term (the reflection flips
-//! both the cross products and the direction sign). Not ported: the loiter radius
-//! scaling with `EAS2TAS` and `NAVL1_LIM_BANK` (1 and off at the defaults), waypoint and
-//! heading modes, the crosstrack integrator `NAVL1_XTRACK_I` (waypoints only). Every
-//! parameter with its ArduPilot name and default: [`L1Params`] and `docs/baselines.md`.
+//! The law and its port are documented on [`L1`].
 
 use core::f64::consts::{FRAC_PI_2, PI, TAU};
 use core::sync::atomic::{AtomicU32, Ordering};
@@ -66,8 +40,7 @@ impl Default for L1Params {
 ///
 /// ```
 /// use glam::DVec2;
-/// use standoff_guidance::baseline::l1::L1;
-/// use standoff_guidance::{GuidanceInput, GuidanceLaw, OrbitDirection, UavLimits, UavState};
+/// use standoff_guidance::{L1, GuidanceInput, GuidanceLaw, OrbitDirection, UavLimits, UavState};
 /// let law = L1::new(80.0, OrbitDirection::Cw);
 /// let limits = UavLimits::constant_speed(15.0, 0.5);
 /// let mut uav = UavState::new(DVec2::new(400.0, 0.0), 2.0, 15.0);
@@ -79,6 +52,35 @@ impl Default for L1Params {
 /// }
 /// assert!((uav.pos.length() - 80.0).abs() < 3.0);
 /// ```
+///
+/// # The law (one sample)
+/// With `sigma = +1` counter-clockwise, `p` the UAV position minus the circle centre,
+/// `u = p / |p|` (the ground velocity direction, else the heading, within 0.1 m of the
+/// centre), ground velocity `v_g` and ground speed `|v_g| >= 1`:
+///
+/// - gains of the circle's PD loop `w = 2 pi / T`, `K_x = w^2`, `K_v = 2 zeta w`; L1 gain
+///   `K_L1 = 4 zeta^2` and distance `L1 = zeta T |v_g| / pi` (Park et al. eq. 1 with the
+///   period and damping of their linearisation, section 2.2);
+/// - **capture** (Park et al. eq. 1, `a = 2 V^2 sin(eta) / L1` generalised by `K_L1`):
+///   `eta = atan2(u x v_g, -(v_g . u))` clamped to +-pi/2, `a_cap = K_L1 |v_g|^2 sin(eta) / L1`
+///   (ArduPilot's `_prevent_indecision` keeps the previous sign of `eta` when it flips
+///   beyond 0.9 pi while the UAV heads more than 120 degrees away from the centre);
+/// - **circle**: radial error `x = |p| - R` and rate `x_dot = v_g . u`, PD term
+///   `K_x x + K_v x_dot` (not below 0 while flying the wrong way round and outbound),
+///   centripetal term `v_t^2 / max(R / 2, R + x)` with `v_t = sigma (u x v_g)`, so
+///   `a_circ = sigma (PD + v_t^2 / max(R / 2, R + x))`;
+/// - outside the circle the law flies `a_cap` while `sigma a_cap < sigma a_circ`, else
+///   `a_circ` (ArduPilot's seamless switch-over).
+///
+/// `a` (positive to the left) becomes the turn rate `a / V`, clamped to the turn limit
+/// and flown for one sample (as for [`crate::Npfg`]); the
+/// airspeed stays the UAV's current one (TECS holds the cruise speed, L1 does not set
+/// it). ArduPilot's frame is north-east with clockwise positive; in east-north with
+/// counter-clockwise positive the same formulas hold term by term (the reflection flips
+/// both the cross products and the direction sign). Not ported: the loiter radius
+/// scaling with `EAS2TAS` and `NAVL1_LIM_BANK` (1 and off at the defaults), waypoint and
+/// heading modes, the crosstrack integrator `NAVL1_XTRACK_I` (waypoints only). Every
+/// parameter with its ArduPilot name and default: [`L1Params`] and `docs/baselines.md`.
 #[derive(Debug)]
 pub struct L1 {
     radius_m: f64,

@@ -34,20 +34,6 @@ const MAX_TURN_PER_SAMPLE_RAD: f64 = 3.0;
 ///
 /// Edges: a zero or non-finite speed, acceleration or `dt_s` gives no turn (the current
 /// heading, or 0 if it is not finite). Always finite.
-///
-/// ```
-/// use glam::DVec2;
-/// use standoff_guidance::baseline::accel_command;
-/// use standoff_guidance::{GuidanceInput, UavLimits, UavState};
-/// let limits = UavLimits::constant_speed(15.0, 1.0);
-/// let uav = UavState::new(DVec2::ZERO, 0.0, 15.0);
-/// let input = GuidanceInput { rel_pos: DVec2::X, target_vel: DVec2::ZERO,
-///     wind_vel: DVec2::ZERO, uav, limits, dt_s: 0.1 };
-/// let cmd = accel_command(3.0, 15.0, true, &input); // 3 / 15 = 0.2 rad/s to the left
-/// assert!((cmd.heading_rad - 0.02).abs() < 1e-15);
-/// let cmd = accel_command(-100.0, 15.0, true, &input); // clamped to the 1 rad/s limit
-/// assert!((cmd.heading_rad + 0.1).abs() < 1e-15);
-/// ```
 pub fn accel_command(
     accel_m_s2: f64,
     speed_m_s: f64,
@@ -116,5 +102,29 @@ pub(crate) fn radius_or(radius_m: f64, min_m: f64) -> f64 {
         f64::MAX
     } else {
         min_m
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{UavLimits, UavState};
+
+    #[test]
+    fn accel_command_turn_rate() {
+        let limits = UavLimits::constant_speed(15.0, 1.0);
+        let uav = UavState::new(DVec2::ZERO, 0.0, 15.0);
+        let input = GuidanceInput {
+            rel_pos: DVec2::X,
+            target_vel: DVec2::ZERO,
+            wind_vel: DVec2::ZERO,
+            uav,
+            limits,
+            dt_s: 0.1,
+        };
+        let cmd = accel_command(3.0, 15.0, true, &input); // 3 / 15 = 0.2 rad/s to the left
+        assert!((cmd.heading_rad - 0.02).abs() < 1e-15);
+        let cmd = accel_command(-100.0, 15.0, true, &input); // clamped to the 1 rad/s limit
+        assert!((cmd.heading_rad + 0.1).abs() < 1e-15);
     }
 }

@@ -1,47 +1,7 @@
 //! `npfg`: PX4's Nonlinear Path Following Guidance on a loiter circle about the target
 //! (Stastny and Siegwart, IROS 2019; Stastny's thesis, paper III; PX4 `src/lib/npfg`).
 //!
-//! # The law (loiter, one sample)
-//! With `sigma = +1` counter-clockwise, `p` the UAV position minus the circle centre
-//! (the target's current position), `d = |p|`, `e_r = p / d`, the path tangent
-//! `t = sigma e_r^perp`, the signed track error `e = sigma (d - R)` (positive to the
-//! right of the path), ground velocity `v_g = a + w` (air velocity plus the given wind):
-//!
-//! - **Period adaptation** (PX4 `adaptPeriod`, with `NPFG_LB_PERIOD`, `NPFG_UB_PERIOD`):
-//!   the lower bound `pi tau / zeta` (straight, calm), or `4 pi tau zeta` blended in with
-//!   the on-track bearing feasibility on a curved path in wind, times the safety factor,
-//!   ramped in with the track proximity; the upper bound `4 pi zeta / (w_air F_w
-//!   feas_track)` (`w_air = V / R`, wind factor `F_w = 2 (1 - sqrt(1 - min(1, |w| / V)))`)
-//!   ramped in with the track proximity. Gain `k = 4 pi zeta / T`, time constant
-//!   `T zeta`.
-//! - **Bearing** (IROS 2019 eq. 5-7): the track-error bound `e_b = |v_g| T zeta`
-//!   (`0.5 T zeta (|v_g|^2 + 1)` below 1 m/s), the normalised error
-//!   `n = clamp(|e| / e_b, 0, 1)`, the look-ahead angle `l = (pi / 2) (n - 1)^2`, the
-//!   track proximity `sin^2 l` and the bearing `b = cos l e_hat + sin l t`, `e_hat` the
-//!   unit vector toward the path.
-//! - **Bearing feasibility** (IROS 2019 eq. 10): `sin^2((pi / 2) clamp((V - |w x b|) /
-//!   1.5, 0, 1))`, with `|w|` for `|w x b|` when the wind has a component against `b`.
-//! - **Air velocity reference** (IROS 2019 section IV, PX4 `refAirVelocity`): the wind
-//!   triangle solved along `b` at the nominal airspeed; raised toward the maximum to keep
-//!   the minimum forward ground speed (`FW_GND_SPD_MIN`) or, when the bearing is
-//!   infeasible, the track-keeping ground speed (`NPFG_GSP_MAX_TK`, scaled by the
-//!   infeasibility and the track error); in excess wind the air velocity perpendicular to
-//!   `b` at the smallest airspeed that holds it, or into the wind at the maximum airspeed
-//!   (the run-away mitigation of IROS 2019 eq. 13).
-//! - **Lateral acceleration**: `k (a x a_ref) / |a_ref|` (or `k V` toward the reference
-//!   beyond 90 degrees of heading error) plus the curvature feed-forward
-//!   `V (1 + (w . t) / sqrt(V^2 - (w x t)^2)) (sigma / d) max(v_g . t, 0)` scaled by the
-//!   combined feasibility and the track proximity.
-//!
-//! The acceleration becomes a turn rate (module [`crate::baseline`]); the airspeed command
-//! is `|a_ref|` clamped to the UAV's band. The period adaptation follows PX4's current
-//! `DirectionalGuidance` (stateless: the track-error bound uses this sample's adapted
-//! period); the airspeed reference and lateral acceleration follow PX4's `npfg.cpp`
-//! (v1.13-v1.15), whose split into `DirectionalGuidance`, `CourseToAirspeedRefMapper` and
-//! `AirspeedDirectionController` keeps the same equations. Not ported: waypoint and line
-//! logic, the roll-setpoint slew rate and roll limit (the UAV's turn limit plays that
-//! part). Every parameter, with its PX4 name and default: [`NpfgParams`] and
-//! `docs/baselines.md`.
+//! The law and its port are documented on [`Npfg`].
 
 use glam::DVec2;
 use standoff_geometry::heading_vec;
@@ -135,8 +95,7 @@ pub struct NpfgOutput {
 ///
 /// ```
 /// use glam::DVec2;
-/// use standoff_guidance::baseline::npfg::Npfg;
-/// use standoff_guidance::{GuidanceInput, GuidanceLaw, OrbitDirection, UavLimits, UavState};
+/// use standoff_guidance::{Npfg, GuidanceInput, GuidanceLaw, OrbitDirection, UavLimits, UavState};
 /// let law = Npfg::new(60.0, OrbitDirection::Ccw, 15.0);
 /// let limits = UavLimits { speed_min_m_s: 10.0, speed_max_m_s: 20.0,
 ///     turn_rate_max_rad_s: 0.5, min_turn_radius_m: None };
@@ -149,6 +108,50 @@ pub struct NpfgOutput {
 /// }
 /// assert!((uav.pos.length() - 60.0).abs() < 1.0);
 /// ```
+///
+/// # The law (loiter, one sample)
+/// With `sigma = +1` counter-clockwise, `p` the UAV position minus the circle centre
+/// (the target's current position), `d = |p|`, `e_r = p / d`, the path tangent
+/// `t = sigma e_r^perp`, the signed track error `e = sigma (d - R)` (positive to the
+/// right of the path), ground velocity `v_g = a + w` (air velocity plus the given wind):
+///
+/// - **Period adaptation** (PX4 `adaptPeriod`, with `NPFG_LB_PERIOD`, `NPFG_UB_PERIOD`):
+///   the lower bound `pi tau / zeta` (straight, calm), or `4 pi tau zeta` blended in with
+///   the on-track bearing feasibility on a curved path in wind, times the safety factor,
+///   ramped in with the track proximity; the upper bound `4 pi zeta / (w_air F_w
+///   feas_track)` (`w_air = V / R`, wind factor `F_w = 2 (1 - sqrt(1 - min(1, |w| / V)))`)
+///   ramped in with the track proximity. Gain `k = 4 pi zeta / T`, time constant
+///   `T zeta`.
+/// - **Bearing** (IROS 2019 eq. 5-7): the track-error bound `e_b = |v_g| T zeta`
+///   (`0.5 T zeta (|v_g|^2 + 1)` below 1 m/s), the normalised error
+///   `n = clamp(|e| / e_b, 0, 1)`, the look-ahead angle `l = (pi / 2) (n - 1)^2`, the
+///   track proximity `sin^2 l` and the bearing `b = cos l e_hat + sin l t`, `e_hat` the
+///   unit vector toward the path.
+/// - **Bearing feasibility** (IROS 2019 eq. 10): `sin^2((pi / 2) clamp((V - |w x b|) /
+///   1.5, 0, 1))`, with `|w|` for `|w x b|` when the wind has a component against `b`.
+/// - **Air velocity reference** (IROS 2019 section IV, PX4 `refAirVelocity`): the wind
+///   triangle solved along `b` at the nominal airspeed; raised toward the maximum to keep
+///   the minimum forward ground speed (`FW_GND_SPD_MIN`) or, when the bearing is
+///   infeasible, the track-keeping ground speed (`NPFG_GSP_MAX_TK`, scaled by the
+///   infeasibility and the track error); in excess wind the air velocity perpendicular to
+///   `b` at the smallest airspeed that holds it, or into the wind at the maximum airspeed
+///   (the run-away mitigation of IROS 2019 eq. 13).
+/// - **Lateral acceleration**: `k (a x a_ref) / |a_ref|` (or `k V` toward the reference
+///   beyond 90 degrees of heading error) plus the curvature feed-forward
+///   `V (1 + (w . t) / sqrt(V^2 - (w x t)^2)) (sigma / d) max(v_g . t, 0)` scaled by the
+///   combined feasibility and the track proximity.
+///
+/// The acceleration `a` becomes the turn rate `a / V` (`V` the current airspeed), clamped
+/// to the turn limit, and the heading command is the current heading advanced by that rate
+/// over one sample, so that [`crate::UavState::step`] flies exactly that turn; the airspeed command
+/// is `|a_ref|` clamped to the UAV's band. The period adaptation follows PX4's current
+/// `DirectionalGuidance` (stateless: the track-error bound uses this sample's adapted
+/// period); the airspeed reference and lateral acceleration follow PX4's `npfg.cpp`
+/// (v1.13-v1.15), whose split into `DirectionalGuidance`, `CourseToAirspeedRefMapper` and
+/// `AirspeedDirectionController` keeps the same equations. Not ported: waypoint and line
+/// logic, the roll-setpoint slew rate and roll limit (the UAV's turn limit plays that
+/// part). Every parameter, with its PX4 name and default: [`NpfgParams`] and
+/// `docs/baselines.md`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Npfg {
     radius_m: f64,
@@ -527,5 +530,22 @@ fn lateral_accel(
         k * if cross < 0.0 { -airspeed } else { airspeed }
     } else {
         k * cross / airspeed_ref.max(EPSILON)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// IROS 2019 eq. 10: feasibility 1 when the cross wind is at least the buffer below the
+    /// airspeed, 0 when it reaches the airspeed, and 0 for a wind at least as fast as the
+    /// airspeed with a component against the bearing.
+    #[test]
+    fn npfg_bearing_feasibility_is_the_papers() {
+        assert_eq!(bearing_feasibility(5.0, 1.0, 15.0, 8.0), 1.0);
+        assert_eq!(bearing_feasibility(15.0, 1.0, 15.0, 20.0), 0.0);
+        assert_eq!(bearing_feasibility(0.0, -16.0, 15.0, 16.0), 0.0);
+        let half = bearing_feasibility(14.25, 0.0, 15.0, 14.25);
+        assert!((half - 0.5).abs() < 1e-12, "{half}"); // sin^2(pi/4)
     }
 }

@@ -61,7 +61,7 @@ pub struct GuidanceCommand {
     /// Desired airspeed (m/s); always finite and within the limits.
     pub speed_m_s: f64,
     /// False when no heading at this speed makes the relative velocity point along the
-    /// field (wind plus target speed too strong, see [`crate::wind`]); the heading is
+    /// field (wind plus target speed too strong, see [`crate::solve_heading`]); the heading is
     /// then a best effort.
     pub feasible: bool,
     /// What the law is doing: [`GuidanceMode::Nominal`] for the paper's three laws; the
@@ -92,7 +92,7 @@ impl GuidanceCommand {
 /// What a guidance law is doing at one sample (reported in [`GuidanceCommand::mode`]).
 ///
 /// The paper's laws always report [`GuidanceMode::Nominal`]; [`crate::TlvfgPlus`] reports
-/// how it handles a standoff orbit that cannot be flown (see [`crate::plus`]).
+/// how it handles a standoff orbit that cannot be flown.
 /// `#[non_exhaustive]`: a later version may add modes, so a `match` needs a `_` arm.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[non_exhaustive]

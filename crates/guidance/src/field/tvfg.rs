@@ -14,7 +14,7 @@ use crate::{GuidanceCommand, GuidanceInput, GuidanceLaw, OrbitDirection};
 /// The UAV only changes heading at samples, so within one sample of the tangent point it
 /// overshoots along the tangent line. With [`TangentAim::TangentPoint`] (the paper) the
 /// sampled orbit settles into a two-cycle whose phase depends on the approach, and its
-/// ASB lies between [`crate::asb_bound_tlvfg`] and a larger value (see [`crate::prop3`]).
+/// ASB lies between [`crate::asb_bound_tlvfg`] and a larger value (see its derivation).
 /// `#[non_exhaustive]`: a later version may add aims.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 #[non_exhaustive]

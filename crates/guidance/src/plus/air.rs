@@ -33,20 +33,6 @@ pub struct AirSolution {
 /// target), clamped to the band; if that is zero too the air velocity points east at
 /// `speed_min`. Non-finite inputs count as zero; bounds are used as given (`speed_min`
 /// is raised to `speed_max` if larger). The result is always finite.
-///
-/// ```
-/// use glam::DVec2;
-/// use standoff_guidance::plus::air_for_rel_vel;
-/// // Hold still in a 13 m/s wind with a 10-20 m/s UAV: head into the wind at 13 m/s.
-/// let sol = air_for_rel_vel(DVec2::ZERO, DVec2::new(13.0, 0.0), 10.0, 20.0);
-/// assert!(sol.course_held && (sol.air_vel - DVec2::new(-13.0, 0.0)).length() < 1e-12);
-/// // Drift backwards at 2 m/s in that wind: 11 m/s is needed, inside the band.
-/// let sol = air_for_rel_vel(DVec2::new(2.0, 0.0), DVec2::new(13.0, 0.0), 10.0, 20.0);
-/// assert!((sol.air_vel.x + 11.0).abs() < 1e-12);
-/// // 5 m/s backwards would need 8 m/s air speed: the slower root at 10 m/s gives 3 m/s.
-/// let sol = air_for_rel_vel(DVec2::new(5.0, 0.0), DVec2::new(13.0, 0.0), 10.0, 20.0);
-/// assert!(sol.course_held && (sol.air_vel.x + 10.0).abs() < 1e-12);
-/// ```
 pub fn air_for_rel_vel(
     rel_vel_des: DVec2,
     drift_vel: DVec2,
@@ -182,5 +168,18 @@ mod tests {
         }
         let still = air_for_rel_vel(DVec2::ZERO, DVec2::ZERO, 10.0, 20.0);
         assert_abs_diff_eq!(still.air_vel.x, 10.0, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn air_for_rel_vel_examples() {
+        // Hold still in a 13 m/s wind with a 10-20 m/s UAV: head into the wind at 13 m/s.
+        let sol = air_for_rel_vel(DVec2::ZERO, DVec2::new(13.0, 0.0), 10.0, 20.0);
+        assert!(sol.course_held && (sol.air_vel - DVec2::new(-13.0, 0.0)).length() < 1e-12);
+        // Drift backwards at 2 m/s in that wind: 11 m/s is needed, inside the band.
+        let sol = air_for_rel_vel(DVec2::new(2.0, 0.0), DVec2::new(13.0, 0.0), 10.0, 20.0);
+        assert!((sol.air_vel.x + 11.0).abs() < 1e-12);
+        // 5 m/s backwards would need 8 m/s air speed: the slower root at 10 m/s gives 3 m/s.
+        let sol = air_for_rel_vel(DVec2::new(5.0, 0.0), DVec2::new(13.0, 0.0), 10.0, 20.0);
+        assert!(sol.course_held && (sol.air_vel.x + 10.0).abs() < 1e-12);
     }
 }

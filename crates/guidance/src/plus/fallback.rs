@@ -52,20 +52,6 @@ fn command_for(
 /// `feasible` is false when the course to the station cannot be held. Edges: zero drift
 /// puts the station east of the target; a bad `dt_s` plans with 1 s; non-finite input
 /// gives a finite command (current heading).
-///
-/// ```
-/// use glam::DVec2;
-/// use standoff_guidance::{GuidanceInput, UavLimits, UavState};
-/// use standoff_guidance::plus::station_keeping;
-/// let limits = UavLimits { speed_min_m_s: 10.0, speed_max_m_s: 20.0,
-///     turn_rate_max_rad_s: 0.5, min_turn_radius_m: None };
-/// // On station 30 m west of a target in a 13 m/s east wind: hold it.
-/// let input = GuidanceInput { rel_pos: DVec2::new(-30.0, 0.0), target_vel: DVec2::ZERO,
-///     wind_vel: DVec2::new(13.0, 0.0), uav: UavState::new(DVec2::ZERO, 3.1, 13.0),
-///     limits, dt_s: 1.0 };
-/// let cmd = station_keeping(&input, 30.0);
-/// assert!((cmd.speed_m_s - 13.0).abs() < 1e-12 && (cmd.heading_rad.abs() - std::f64::consts::PI).abs() < 1e-12);
-/// ```
 pub fn station_keeping(input: &GuidanceInput, radius_m: f64) -> GuidanceCommand {
     let d = finite_or_zero(input.wind_vel - input.target_vel);
     let p = finite_or_zero(input.rel_pos);
@@ -128,6 +114,7 @@ fn finite_or_zero(v: DVec2) -> DVec2 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::{UavLimits, UavState};
     use approx::assert_abs_diff_eq;
     use standoff_geometry::heading_vec;
 
@@ -177,5 +164,29 @@ mod tests {
         for cmd in [station_keeping(&bad, f64::NAN), minimum_drift(&bad)] {
             assert!(cmd.heading_rad.is_finite() && cmd.speed_m_s.is_finite());
         }
+    }
+
+    #[test]
+    fn station_keeping_holds_on_station() {
+        let limits = UavLimits {
+            speed_min_m_s: 10.0,
+            speed_max_m_s: 20.0,
+            turn_rate_max_rad_s: 0.5,
+            min_turn_radius_m: None,
+        };
+        // On station 30 m west of a target in a 13 m/s east wind: hold it.
+        let input = GuidanceInput {
+            rel_pos: DVec2::new(-30.0, 0.0),
+            target_vel: DVec2::ZERO,
+            wind_vel: DVec2::new(13.0, 0.0),
+            uav: UavState::new(DVec2::ZERO, 3.1, 13.0),
+            limits,
+            dt_s: 1.0,
+        };
+        let cmd = station_keeping(&input, 30.0);
+        assert!(
+            (cmd.speed_m_s - 13.0).abs() < 1e-12
+                && (cmd.heading_rad.abs() - std::f64::consts::PI).abs() < 1e-12
+        );
     }
 }

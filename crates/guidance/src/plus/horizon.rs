@@ -4,7 +4,7 @@
 //! The model is the simulator's sampled step in the target frame with the drift held constant
 //! over the horizon (the target's predicted constant-velocity motion, P13):
 //! `theta_{j+1} = theta_j + u_j`, `p_{j+1} = p_j + dt (V_j e(theta_{j+1}) + d)` with
-//! `|u_j| <= w_lim(V_j) dt` and `V_j` in the airspeed band. [`refine`] minimises
+//! `|u_j| <= w_lim(V_j) dt` and `V_j` in the airspeed band. `refine` minimises
 //! `J = sum_j (|p_{j+1}| - R)^2` over the `2 H` moves by a projected Gauss-Newton
 //! (Levenberg-Marquardt) iteration on the box of limits, starting from a feasible plan and
 //! accepting only steps that lower `J`.
@@ -16,20 +16,12 @@ use standoff_geometry::{heading_vec, wrap_angle};
 use super::orbit::speed_band;
 use crate::UavLimits;
 
-/// Longest horizon [`refine`] plans over (samples); longer plans are cut to it.
+/// Longest horizon `refine` plans over (samples); longer plans are cut to it.
 pub const MAX_HORIZON: usize = 24;
 
 /// The horizon (P15): the samples of one full turn at the turn-rate limit at the minimum
 /// airspeed, `ceil(2 pi / (w_lim(v_min) dt))`, so that every plan sees a whole turn
 /// (the downwind half included), within `2..=MAX_HORIZON`.
-///
-/// ```
-/// use standoff_guidance::UavLimits;
-/// use standoff_guidance::plus::horizon::full_turn_steps;
-/// let limits = UavLimits::constant_speed(10.0, 30f64.to_radians());
-/// assert_eq!(full_turn_steps(&limits, 1.0), 12);
-/// assert_eq!(full_turn_steps(&limits, 0.1), 24); // capped
-/// ```
 pub fn full_turn_steps(limits: &UavLimits, dt_s: f64) -> usize {
     let turn = limits.turn_rate_limit_rad_s(speed_band(limits).0) * dt_s;
     let steps = ceil(core::f64::consts::TAU / turn);
@@ -48,14 +40,6 @@ pub fn full_turn_steps(limits: &UavLimits, dt_s: f64) -> usize {
 /// the plan still sees a whole turn at 10-50 Hz. The command flown is the plan's first
 /// heading and airspeed, re-planned every control step. Edges: no turn capability, or a
 /// non-finite `dt_s`, gives `dt_s`.
-///
-/// ```
-/// use standoff_guidance::UavLimits;
-/// use standoff_guidance::plus::horizon::plan_dt_s;
-/// let limits = UavLimits::constant_speed(10.0, 30f64.to_radians());
-/// assert_eq!(plan_dt_s(&limits, 1.0), 1.0);
-/// assert!((plan_dt_s(&limits, 0.02) - 0.5).abs() < 1e-12); // a 12 s turn in 24 steps
-/// ```
 pub fn plan_dt_s(limits: &UavLimits, dt_s: f64) -> f64 {
     let w = limits.turn_rate_limit_rad_s(speed_band(limits).0);
     let grid = core::f64::consts::TAU / (w * MAX_HORIZON as f64);
@@ -72,10 +56,10 @@ pub fn plan_dt_s(limits: &UavLimits, dt_s: f64) -> f64 {
 /// the refined plan stays on it instead of wandering along the circle.
 const TIE_WEIGHT: f64 = 1e-4;
 
-/// Most Gauss-Newton iterations per [`refine`] call.
+/// Most Gauss-Newton iterations per `refine` call.
 const MAX_ITERATIONS: usize = 40;
 
-/// Most damping increases (x4 each) per iteration before [`refine`] stops.
+/// Most damping increases (x4 each) per iteration before `refine` stops.
 const MAX_DAMPING_TRIES: usize = 8;
 
 /// One planned sample: the heading change taken at the sample and the airspeed flown
@@ -108,7 +92,7 @@ pub struct HorizonModel {
 
 impl HorizonModel {
     /// True when every number is finite and the period and radius positive: the only
-    /// models [`refine`] plans for.
+    /// models `refine` plans for.
     pub fn is_valid(&self) -> bool {
         self.rel_pos.is_finite()
             && self.heading_rad.is_finite()
@@ -153,19 +137,6 @@ impl HorizonModel {
     }
 
     /// The cost `J = sum_j (|p_{j+1}| - R)^2` of a plan (m^2).
-    ///
-    /// ```
-    /// use glam::DVec2;
-    /// use standoff_guidance::UavLimits;
-    /// use standoff_guidance::plus::horizon::{HorizonModel, Move};
-    /// // Calm air, stationary target, 10 m/s: one straight sample from (30, -5) east
-    /// // ends at (40, -5), sqrt(1625) - 30 = 10.31 m outside a 30 m circle.
-    /// let model = HorizonModel { rel_pos: DVec2::new(30.0, -5.0), heading_rad: 0.0,
-    ///     drift_vel: DVec2::ZERO, dt_s: 1.0, radius_m: 30.0,
-    ///     limits: UavLimits::constant_speed(10.0, 0.5) };
-    /// let j = model.cost(&[Move { turn_rad: 0.0, speed_m_s: 10.0 }]);
-    /// assert!((j - (1625f64.sqrt() - 30.0).powi(2)).abs() < 1e-9);
-    /// ```
     pub fn cost(&self, moves: &[Move]) -> f64 {
         let (mut p, mut theta, mut sum) = (self.rel_pos, self.heading_rad, 0.0);
         for m in moves {
@@ -191,22 +162,6 @@ impl HorizonModel {
 ///
 /// Edges: an invalid model ([`HorizonModel::is_valid`]) or an empty plan leaves `moves`
 /// unchanged (projected onto the limits) and returns its cost, which may then be NaN.
-///
-/// ```
-/// use glam::DVec2;
-/// use standoff_guidance::UavLimits;
-/// use standoff_guidance::plus::horizon::{HorizonModel, Move, refine};
-/// // Stationary target, calm air, on a 30 m circle heading north (counter-clockwise):
-/// // flying straight leaves the circle; the refined plan turns and stays near it.
-/// let model = HorizonModel { rel_pos: DVec2::new(30.0, 0.0), heading_rad: 1.7,
-///     drift_vel: DVec2::ZERO, dt_s: 1.0, radius_m: 30.0,
-///     limits: UavLimits::constant_speed(10.0, 0.5) };
-/// let mut plan = [Move { turn_rad: 0.0, speed_m_s: 10.0 }; 8];
-/// let straight = model.cost(&plan);
-/// let refined = refine(&model, &mut plan);
-/// assert!(refined < 0.01 * straight);
-/// assert!(plan.iter().all(|m| m.turn_rad > 0.0 && m.turn_rad <= 0.5));
-/// ```
 // Never inlined: the working memory is then on this frame only, not on its callers'
 // (whose other paths, `refine_with` with the caller's memory, need little stack).
 #[inline(never)]
@@ -220,15 +175,17 @@ const MAX_VARS: usize = 2 * MAX_HORIZON;
 /// Entries of the lower triangle of the normal matrix of the longest plan.
 const MAX_TRI: usize = MAX_VARS * (MAX_VARS + 1) / 2;
 
-/// The working memory of [`refine_with`] (about 31 KB: the Jacobian of the longest plan,
-/// its normal matrix and the Cholesky factor, 1152 and 1176 `f64` each, are most of it), so that a caller with a small
-/// stack (a flight-controller task) can keep it elsewhere and reuse it from command to
-/// command. [`refine`] makes one on its own stack. Its content between calls does not
+/// Working memory of the receding-horizon plan of [`crate::TlvfgPlus`], about 31 KB, for
+/// [`TlvfgPlus::command_with`](crate::TlvfgPlus::command_with): made once (boxed, or in a
+/// static, at start-up) and reused from command to command, so that a flight-controller
+/// task with a small stack keeps it elsewhere ([`crate::GuidanceLaw::command`] makes one
+/// on its own stack). The Jacobian of the longest plan, its normal matrix and the Cholesky
+/// factor (1152 and 1176 `f64` each) are most of it. Its content between calls does not
 /// matter: every entry is written before it is read, so results are the same whatever
 /// plans it held before.
 ///
 /// ```
-/// use standoff_guidance::plus::horizon::HorizonScratch;
+/// use standoff_guidance::HorizonScratch;
 /// let scratch = Box::new(HorizonScratch::new()); // once, at start-up
 /// assert!(size_of::<HorizonScratch>() < 32 * 1024);
 /// # drop(scratch);
@@ -285,25 +242,11 @@ impl core::fmt::Debug for HorizonScratch {
     }
 }
 
-/// [`refine`] with the working memory `scratch` (reused, never allocated): the same
+/// `refine` with the working memory `scratch` (reused, never allocated): the same
 /// result, bit for bit, with a few hundred bytes of stack.
 ///
 /// The normal matrix (lower triangle, row by row) is built once per iteration, and copied,
 /// damped and factored for each damping try.
-///
-/// ```
-/// use glam::DVec2;
-/// use standoff_guidance::UavLimits;
-/// use standoff_guidance::plus::horizon::{HorizonModel, HorizonScratch, Move, refine, refine_with};
-/// let model = HorizonModel { rel_pos: DVec2::new(30.0, 0.0), heading_rad: 1.7,
-///     drift_vel: DVec2::ZERO, dt_s: 1.0, radius_m: 30.0,
-///     limits: UavLimits::constant_speed(10.0, 0.5) };
-/// let mut scratch = HorizonScratch::new();
-/// let mut a = [Move { turn_rad: 0.0, speed_m_s: 10.0 }; 8];
-/// let mut b = a;
-/// assert_eq!(refine_with(&model, &mut a, &mut scratch), refine(&model, &mut b));
-/// assert_eq!(a, b);
-/// ```
 pub fn refine_with(model: &HorizonModel, moves: &mut [Move], scratch: &mut HorizonScratch) -> f64 {
     model.project(moves);
     let h = moves.len().min(MAX_HORIZON);
@@ -624,5 +567,68 @@ mod tests {
             plan.iter()
                 .all(|mv| mv.speed_m_s == 10.0 && mv.turn_rad.abs() < 0.6)
         );
+    }
+
+    #[test]
+    fn refine_turns_onto_the_circle_and_refine_with_is_refine_bit_for_bit() {
+        // Stationary target, calm air, on a 30 m circle heading north (counter-clockwise):
+        // flying straight leaves the circle; the refined plan turns and stays near it.
+        let model = HorizonModel {
+            rel_pos: DVec2::new(30.0, 0.0),
+            heading_rad: 1.7,
+            drift_vel: DVec2::ZERO,
+            dt_s: 1.0,
+            radius_m: 30.0,
+            limits: UavLimits::constant_speed(10.0, 0.5),
+        };
+        let mut plan = [Move {
+            turn_rad: 0.0,
+            speed_m_s: 10.0,
+        }; 8];
+        let mut with_scratch = plan;
+        let straight = model.cost(&plan);
+        let refined = refine(&model, &mut plan);
+        assert!(refined < 0.01 * straight);
+        assert!(plan.iter().all(|m| m.turn_rad > 0.0 && m.turn_rad <= 0.5));
+        // The caller's working memory gives the same plan and cost, bit for bit.
+        let mut scratch = HorizonScratch::new();
+        assert_eq!(
+            refine_with(&model, &mut with_scratch, &mut scratch),
+            refined
+        );
+        assert_eq!(with_scratch, plan);
+    }
+
+    #[test]
+    fn cost_of_one_straight_sample() {
+        // Calm air, stationary target, 10 m/s: one straight sample from (30, -5) east
+        // ends at (40, -5), sqrt(1625) - 30 = 10.31 m outside a 30 m circle.
+        let model = HorizonModel {
+            rel_pos: DVec2::new(30.0, -5.0),
+            heading_rad: 0.0,
+            drift_vel: DVec2::ZERO,
+            dt_s: 1.0,
+            radius_m: 30.0,
+            limits: UavLimits::constant_speed(10.0, 0.5),
+        };
+        let j = model.cost(&[Move {
+            turn_rad: 0.0,
+            speed_m_s: 10.0,
+        }]);
+        assert!((j - (1625f64.sqrt() - 30.0).powi(2)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn plan_dt_spans_a_turn_in_max_horizon() {
+        let limits = UavLimits::constant_speed(10.0, 30f64.to_radians());
+        assert_eq!(plan_dt_s(&limits, 1.0), 1.0);
+        assert!((plan_dt_s(&limits, 0.02) - 0.5).abs() < 1e-12); // a 12 s turn in 24 steps
+    }
+
+    #[test]
+    fn full_turn_steps_capped() {
+        let limits = UavLimits::constant_speed(10.0, 30f64.to_radians());
+        assert_eq!(full_turn_steps(&limits, 1.0), 12);
+        assert_eq!(full_turn_steps(&limits, 0.1), 24); // capped
     }
 }

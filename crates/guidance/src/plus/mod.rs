@@ -1,183 +1,7 @@
-//! `tlvfg-plus` (issue 9, not in the paper): T+LVFG with bearing feasibility in the
-//! target frame, speed control, curvature feed-forward, a receding-horizon turn-limited
-//! orbit or radius adaptation, and fallbacks.
+//! `tlvfg-plus` (not in the paper): T+LVFG with speed control, turn-limit feasibility,
+//! a receding-horizon plan for orbits the turn limit cannot hold, and fallbacks.
 //!
-//! [`TlvfgPlus`] keeps the paper's T+LVFG geometry (tangent approach, LVFG inside) and
-//! adds what the paper's constant-speed law lacks once the target moves fast or the wind
-//! is strong. The equations are this crate's own, numbered (P1)...; `sigma = +1` for a
-//! counter-clockwise orbit, `-1` for clockwise; `x` is the 2-D cross product.
-//!
-//! # Equations
-//! **(P1) Target frame.** With `p` the UAV position minus the target's and
-//! `a = V (cos theta, sin theta)` the air velocity, `p_dot = a + d`, where
-//! `d = wind_vel - target_vel` is the *drift* (eq. 9-10).
-//!
-//! **(P2) Relative orbit.** `p = R e_r(phi)`, `p_dot = s t_hat` with `t_hat = sigma e_r^perp`,
-//! `phi_dot = sigma s / R` and `dt_hat/dt = -(s / R) e_r`, for a phase-varying relative
-//! speed `s(phi) > 0`.
-//!
-//! **(P3) Air velocity on the orbit.** `a = s t_hat - d`, so with `d_t = d . t_hat` and
-//! `d_n = d . e_r`: `|a|^2 = (s - d_t)^2 + d_n^2`.
-//!
-//! **(P4) Heading rate.** `theta_dot = (a x a_dot) / |a|^2` with
-//! `a_dot = s_dot t_hat - (s^2 / R) e_r` (constant drift).
-//!
-//! **(P5)** Working out the cross products (`t_hat x e_r = -sigma`, `d x t_hat = sigma d_n`):
-//! `theta_dot = sigma [ (s^2 / R) (s - d_t) - s_dot d_n ] / ((s - d_t)^2 + d_n^2)`
-//! ([`orbit::heading_rate_rad_s`]).
-//!
-//! **(P6) Constant relative speed** (`s_dot = 0`, `s > |d| = D`): `theta_dot` is largest at
-//! the downwind point (`t_hat = d / D`, where `|a| = s - D` is smallest and `a` is along
-//! `t_hat`): `max |theta_dot| = s^2 / (R (s - D))`. For constant *airspeed* `V` (the
-//! paper's laws) it is `(V + D)^2 / (R V)`, e.g. 0.86 rad/s for a 5 m/s target at
-//! `V = 14`, `R = 30`: above the 0.52 rad/s (30 deg/s) limit.
-//!
-//! **(P7) Speed schedule.** The law flies the nominal relative speed `s0 = D + v_dw`, where
-//! `v_dw` is the airspeed at the downwind point, with airspeed
-//! `V(phi) = clamp(|s0 t_hat - d|, v_min, v_max)` and relative speed the forward root
-//! `s = d_t + sqrt(V^2 - d_n^2)`. While `|s0 t_hat - d|` stays in the band the relative
-//! speed is constant and the airspeed runs from `v_dw` downwind to `v_dw + 2 D` upwind:
-//! slow where the drift carries the UAV, fast against it, which is what keeps the
-//! downwind heading rate (P6) as low as the band allows. `v_dw` is the slowest airspeed
-//! (tried from `v_min` up) that makes the orbit feasible (P8): for a stationary target in
-//! calm air that is `v_min`, the paper's desired-state speed for a target slower than the
-//! UAV's minimum, and the smallest step length, hence the smallest sampled bias
-//! (Prop. 3(i) with `L = v_min dt`).
-//!
-//! **(P8) Feasibility.** The orbit can be flown iff
-//! `|theta_dot(phi)| <= w_lim(V(phi))` for all `phi` ([`crate::UavLimits::turn_rate_limit_rad_s`]).
-//! For a fixed schedule `theta_dot` scales as `1 / R`, so the ratio
-//! `q(R) = max_phi |theta_dot| / w_lim = q_1 / R` and the smallest feasible radius is
-//! `q_1` ([`orbit::orbit_turn_ratio`], evaluated numerically over 240 phases).
-//!
-//! **(P9) Lower bound.** At the downwind point `d_n = 0`, `a = (s - D) t_hat` and a forward
-//! orbit needs `s - D >= v_min`; the `s_dot` term vanishes there, so *no* schedule does
-//! better than `R >= (D + v_min)^2 / (v_min w_max)` (for `D <= v_min`;
-//! [`orbit::forward_orbit_radius_bound_m`]). A 5 m/s target with a 10-20 m/s, 30 deg/s
-//! UAV: 42.97 m. The requested 30 m orbit of issue 9's fig13 case cannot be flown.
-//!
-//! **(P10) Station keeping** ([`fallback::station_keeping`]): when no orbit of radius `R`
-//! is feasible but `v_min <= D <= v_max`, hold `p* = -R d / D` (upwind, on the circle)
-//! with desired relative velocity `(p* - p) / (2 dt)`; on station `a = -d`: heading
-//! into the drift at airspeed `D`. The range is `R` and the target stays in view.
-//! Just below `v_min` the hold is inexact: reachable relative velocities are at least
-//! `v_min - D` fast, so the UAV dances about the station, roughly `(v_min - D) pi / w`
-//! per half-turn; the law holds station when that is less than the adapted orbit's
-//! excess radius (P8), e.g. a 12 m/s target in 13 m/s wind (`D = 9.6` m/s: about 2.4 m
-//! against a 73 m orbit).
-//!
-//! **(P11) Minimum drift** ([`fallback::minimum_drift`]): for `D > v_max` nothing holds
-//! the range; `a = -v_max (p + dt d) / |p + dt d|` minimises the next sample's range.
-//! Downwind this heads into the drift at `v_max`: range rate `D - v_max`, the minimum.
-//!
-//! **(P12) Air velocity for a relative velocity** ([`air::air_for_rel_vel`]): exact when
-//! `|v - d|` is in the band, else the course is kept at the nearest band edge (the
-//! root of `|s u - d| = V` nearest the wanted speed), else the closest reachable.
-//!
-//! **(P13) Curvature feed-forward and lead.** The sampled UAV turns at the sample and
-//! then flies straight for `dt` (eq. 2): the relative path is a polygon
-//! `p_{k+1} = p_k + dt (a_k + d)`, with the target's predicted motion over the cycle
-//! (constant velocity, the only one [`GuidanceInput`] carries) inside `d`. The heading
-//! to hold over `[t, t + dt]` is therefore the chord's, not the orbit tangent's at `t`:
-//! near the circle the law aims with [`TangentAim::ChordMidpoint`], whose next vertex
-//! lies on `sqrt(R^2 + L^2 / 4)` with each chord tangent to the circle at its midpoint.
-//! The chord leads the tangent at `p_k` by the half turn angle `asin(L / 2 rho)`:
-//! that is the feed-forward of the orbit's curvature over one step.
-//!
-//! **(P14) Turn-limited orbit** ([`InfeasibleOrbit::TurnLimited`], and the start of P15):
-//! instead of the (P8) circle, fly the *requested* circle with the chord-midpoint T+LVFG
-//! (P13) at the constant airspeed `v_min`. Where the circle needs more heading rate than
-//! the UAV has (the downwind side, P6) the sampled heading step saturates and the path
-//! widens outward; TVFG then brings it back. The closed loop settles into a non-circular
-//! pattern that every sample can fly (the UAV only ever turns within its limit) and that
-//! stays much closer to `R` than the (P9) circle: `v_min` makes the downwind heading rate
-//! `(v_min + D)^2 / (R v_min)` the smallest a constant airspeed can (P6), and the slow
-//! upwind side, where the UAV spends most of its time, lies on the circle. For issue 9's
-//! 5 m/s target (R = 30 m) the RMS about 30 m is 5.3 m (4.46 m/s drift: 3.9 m) against
-//! 13.6 m (10.6 m) on the (P9) circle. The pattern is not designed but emerges from the
-//! loop: over targets at 2-6 m/s it peaks less than 5 m beyond the (P9) circle (at 6 m/s
-//! about 52 m against 48.9 m).
-//!
-//! **(P15) Receding-horizon plan** (the default, [`InfeasibleOrbit::RecedingHorizon`],
-//! [`horizon`]): the metric is the range at the samples, and the sampled model (P13,
-//! eq. 2) is known exactly, so the law plans the next `H` samples' heading changes
-//! `u_j` and airspeeds `V_j` to minimise
-//! `J = sum_{j=1..H} (|p_j| - R)^2 + eps sum_j ((V_j^0 dt (u_j - u_j^0))^2 + (dt (V_j - V_j^0))^2)`
-//! subject to `|u_j| <= w_lim(V_j) dt`, `V_j` in the band, with the drift held constant
-//! (the constant-velocity lead of P13), and flies the first move. `H` is one full turn at
-//! the turn limit, `ceil(2 pi / (w_lim(v_min) dt))` (12 samples at 30 deg/s, `dt = 1 s`),
-//! so every plan sees a whole downwind turn. A control step finer than a full turn in
-//! [`horizon::MAX_HORIZON`] samples is planned on that coarser grid
-//! ([`horizon::plan_dt_s`], 0.5 s at 30 deg/s; issue 18): at 10-50 Hz the plan still
-//! spans a turn and the first planned heading and airspeed are flown, re-planned every
-//! control step. The start `(u^0, V^0)` is a law flown over
-//! the horizon in the model: (P14) in the turn-limited orbit; in a hold (P10) both the
-//! hold and (P14), refined separately, the cheaper plan flown. The second term
-//! (`eps = 1e-4`, i.e. 1 m of move change costs as much as 1 cm of range error) only
-//! breaks ties toward the start: on an exact hold every point of the circle has `J = 0`,
-//! and without it the UAV wanders along the circle with its airspeed jumping every
-//! sample. [`horizon::refine`] is a projected Gauss-Newton (Levenberg-Marquardt)
-//! iteration on the box of limits that only accepts steps lowering `J`, so the plan is
-//! never worse than its start over the horizon. The plan is a local optimum; it is not
-//! continuous in the state. Farther than one radius outside the circle the law flies the
-//! start's command (TVFG's approach).
-//! What it buys, measured: fig13's 5 m/s target 2.77 m RMS about 30 m (4.46 m/s drift:
-//! 1.85 m), half of (P14)'s, the target always in view from the orbit on. A scratch
-//! search for closed sampled patterns (periodic, 12-29 samples per period, SLSQP from
-//! random starts) found none better than 2.70 m for `D = 5 m/s` (1.82 m for 4.46 m/s),
-//! so (P15) is within 3% of the best patterns found. Below `v_min` in a hold (drift 6.5-7 m/s) it brings the RMS from 14-22 m
-//! (target out of view a fifth of the time) to 4-7 m; at 9.5 m/s from 1.7-2.0 to 0.25 m.
-//! Offering the hold start in the turn-limited orbit as well was measured worse (a
-//! 5 m/s target due east: 3.15 m against 2.83 m): the plan then flips between two
-//! patterns mid-turn.
-//!
-//! **(P16) Never worse than the paper's law** (issue 18; [`TlvfgPlus::with_cruise_speed`]):
-//! told the cruise speed `V_c` at which the paper's T+LVFG would fly, the law flies, within
-//! one radius outside the circle, its own command (P7-P15) and the paper's T+LVFG at
-//! constant airspeeds `V_c` and [`BASELINE_SPEEDS`] = 9 airspeeds evenly across the band,
-//! each over the next [`horizon::full_turn_steps`] samples in the plan's model (P15), and
-//! flies T+LVFG's command at the cheapest airspeed when its predicted
-//! `J = sum_j (|p_j| - R)^2` is lower than its own (the refined plan's `J` where P15
-//! planned, else its own command flown over the horizon) by more than
-//! [`GUARD_TIE_M2`] = 1e-4 m^2; T+LVFG's commands it marks infeasible are not flown. This is a rollout over several
-//! base policies (Bertsekas, Tsitsiklis and Wu, "Rollout algorithms for combinatorial
-//! optimization", J. Heuristics 3, 1997): the command flown never has a higher predicted
-//! cost over the horizon than the paper's law's. Without
-//! `V_c`, as without a plan, it is not done. Measured over random configurations
-//! (`crates/guidance/tests/it/never_worse.rs`: R 20-80 m, target at rest or 2-12 m/s,
-//! wind 0-15 m/s, 15-60 deg/s, `V_c` in the 10-20 m/s band): the RMS about `R` within
-//! 2 % or 0.02 m of T+LVFG's and the share in view from the orbit on not lower, in every
-//! one of 600 draws (without it 4 of the first 40 were worse, at most 0.81 against
-//! 0.31 m). T+LVFG at `V_c` alone, compared in the nominal orbit only, left 8 of 400
-//! draws worse by 0.02-0.05 m (the two policies alternating); the grid gives margin.
-//! The sim tells the law the UAV's start speed, the speed it gives the paper's laws,
-//! except about a particle-filter estimate (a target on roads breaks the plan's
-//! constant-velocity model; there it took issue 16's road search over its bar: with
-//! misses in calm air the mean estimation RMS went from 5.1 to 10.7-12.6 m, one seed
-//! losing the target for a minute).
-//!
-//! # Modes
-//! Each command reports its [`GuidanceMode`]: `Nominal` (requested orbit),
-//! `TurnLimited { min_circle_radius_m }` (P15, default, or P14) or `RadiusAdapted { radius_m }`
-//! (P8: smallest feasible circle) for an infeasible circle below `v_min`, `StationKeeping` (P10),
-//! `MinimumDrift` (P11). The mode is chosen from the drift and the limits each sample
-//! ([`TlvfgPlus::plan`]; the position only breaks near-ties below `v_min`, as
-//! hysteresis). Within a mode the command is continuous in the state, except for the
-//! (P15) plan (a local optimum) and its switch at one radius outside the circle; where
-//! the mode changes it can jump (e.g. requested orbit to adapted radius as the drift
-//! grows). A (P15) hold reports `StationKeeping` whichever start won. At
-//! `D = v_max` station keeping and minimum drift coincide (`a = -d` at `v_max`), and the
-//! station lies on the circle the orbit would fly.
-//!
-//! # Not done
-//! - The nominal orbit is not refined by (P15): it keeps the chord-midpoint polygon and its
-//!   Prop. 3(i) sampled bias (0.41 m at `v_min`), which the plan could bring to about
-//!   zero by putting the vertices on the circle, at the plan's cost on every sample.
-//! - A *crab orbit* exists where station keeping is used: for `v_min < D < v_max` the
-//!   circle can be flown heading into the drift with a small relative speed
-//!   `s <= min(D - v_min, v_max - D)` (airspeed `|s t_hat - d|` in the band, heading rate
-//!   about `s^2 / (R D)`). The law holds station instead (simpler, range exactly `R`).
-//! - The lead uses the target's velocity only: [`GuidanceInput`] carries no acceleration.
+//! The law and its equations are documented on [`TlvfgPlus`].
 
 pub mod air;
 pub mod fallback;
@@ -192,15 +16,15 @@ use crate::{
     TangentAim, UavState,
 };
 
-pub use air::{AirSolution, air_for_rel_vel};
 pub use fallback::{minimum_drift, station_keeping};
-pub use orbit::{OrbitPlan, forward_orbit_radius_bound_m, orbit_turn_ratio, plan_orbit};
+pub use orbit::{OrbitPlan, forward_orbit_radius_bound_m, plan_orbit};
 
-/// `tlvfg-plus`: T+LVFG with speed schedule (P7), feasibility check (P8), a turn-limited
-/// orbit (P15 receding-horizon by default, or P14) or radius adaptation (P8) for an
-/// infeasible circle, curvature feed-forward and lead (P13), station keeping (P10, refined
-/// by P15) and minimum drift (P11). See
-/// [`crate::plus`] for the equations.
+/// The paper's tangent-plus-Lyapunov law extended for fast targets and strong wind
+/// (`tlvfg-plus`, not in the paper): an airspeed schedule, a check that the turn limit can
+/// hold the orbit, a receding-horizon plan (or the smallest feasible circle) when it
+/// cannot, station keeping upwind and minimum drift when the drift is too strong, and the
+/// curvature feed-forward of the sampled loop. Each command reports what it does
+/// ([`GuidanceMode`]); the equations, numbered (P1)-(P16), follow the example.
 ///
 /// ```
 /// use glam::DVec2;
@@ -221,6 +45,183 @@ pub use orbit::{OrbitPlan, forward_orbit_radius_bound_m, orbit_turn_ratio, plan_
 /// assert_eq!(cmd.unwrap().mode, GuidanceMode::StationKeeping);
 /// assert!((uav.pos - DVec2::new(-30.0, 0.0)).length() < 1.0); // upwind, on the circle
 /// ```
+///
+/// [`TlvfgPlus`] keeps the paper's T+LVFG geometry (tangent approach, LVFG inside) and
+/// adds what the paper's constant-speed law lacks once the target moves fast or the wind
+/// is strong. The equations are this crate's own, numbered (P1)...; `sigma = +1` for a
+/// counter-clockwise orbit, `-1` for clockwise; `x` is the 2-D cross product.
+///
+/// # Equations
+/// **(P1) Target frame.** With `p` the UAV position minus the target's and
+/// `a = V (cos theta, sin theta)` the air velocity, `p_dot = a + d`, where
+/// `d = wind_vel - target_vel` is the *drift* (eq. 9-10).
+///
+/// **(P2) Relative orbit.** `p = R e_r(phi)`, `p_dot = s t_hat` with `t_hat = sigma e_r^perp`,
+/// `phi_dot = sigma s / R` and `dt_hat/dt = -(s / R) e_r`, for a phase-varying relative
+/// speed `s(phi) > 0`.
+///
+/// **(P3) Air velocity on the orbit.** `a = s t_hat - d`, so with `d_t = d . t_hat` and
+/// `d_n = d . e_r`: `|a|^2 = (s - d_t)^2 + d_n^2`.
+///
+/// **(P4) Heading rate.** `theta_dot = (a x a_dot) / |a|^2` with
+/// `a_dot = s_dot t_hat - (s^2 / R) e_r` (constant drift).
+///
+/// **(P5)** Working out the cross products (`t_hat x e_r = -sigma`, `d x t_hat = sigma d_n`):
+/// `theta_dot = sigma [ (s^2 / R) (s - d_t) - s_dot d_n ] / ((s - d_t)^2 + d_n^2)`
+/// (`heading_rate_rad_s`).
+///
+/// **(P6) Constant relative speed** (`s_dot = 0`, `s > |d| = D`): `theta_dot` is largest at
+/// the downwind point (`t_hat = d / D`, where `|a| = s - D` is smallest and `a` is along
+/// `t_hat`): `max |theta_dot| = s^2 / (R (s - D))`. For constant *airspeed* `V` (the
+/// paper's laws) it is `(V + D)^2 / (R V)`, e.g. 0.86 rad/s for a 5 m/s target at
+/// `V = 14`, `R = 30`: above the 0.52 rad/s (30 deg/s) limit.
+///
+/// **(P7) Speed schedule.** The law flies the nominal relative speed `s0 = D + v_dw`, where
+/// `v_dw` is the airspeed at the downwind point, with airspeed
+/// `V(phi) = clamp(|s0 t_hat - d|, v_min, v_max)` and relative speed the forward root
+/// `s = d_t + sqrt(V^2 - d_n^2)`. While `|s0 t_hat - d|` stays in the band the relative
+/// speed is constant and the airspeed runs from `v_dw` downwind to `v_dw + 2 D` upwind:
+/// slow where the drift carries the UAV, fast against it, which is what keeps the
+/// downwind heading rate (P6) as low as the band allows. `v_dw` is the slowest airspeed
+/// (tried from `v_min` up) that makes the orbit feasible (P8): for a stationary target in
+/// calm air that is `v_min`, the paper's desired-state speed for a target slower than the
+/// UAV's minimum, and the smallest step length, hence the smallest sampled bias
+/// (Prop. 3(i) with `L = v_min dt`).
+///
+/// **(P8) Feasibility.** The orbit can be flown iff
+/// `|theta_dot(phi)| <= w_lim(V(phi))` for all `phi` ([`crate::UavLimits::turn_rate_limit_rad_s`]).
+/// For a fixed schedule `theta_dot` scales as `1 / R`, so the ratio
+/// `q(R) = max_phi |theta_dot| / w_lim = q_1 / R` and the smallest feasible radius is
+/// `q_1` (`orbit_turn_ratio`, evaluated numerically over 240 phases).
+///
+/// **(P9) Lower bound.** At the downwind point `d_n = 0`, `a = (s - D) t_hat` and a forward
+/// orbit needs `s - D >= v_min`; the `s_dot` term vanishes there, so *no* schedule does
+/// better than `R >= (D + v_min)^2 / (v_min w_max)` (for `D <= v_min`;
+/// `forward_orbit_radius_bound_m`). A 5 m/s target with a 10-20 m/s, 30 deg/s
+/// UAV: 42.97 m. The requested 30 m orbit of issue 9's fig13 case cannot be flown.
+///
+/// **(P10) Station keeping** (`station_keeping`): when no orbit of radius `R`
+/// is feasible but `v_min <= D <= v_max`, hold `p* = -R d / D` (upwind, on the circle)
+/// with desired relative velocity `(p* - p) / (2 dt)`; on station `a = -d`: heading
+/// into the drift at airspeed `D`. The range is `R` and the target stays in view.
+/// Just below `v_min` the hold is inexact: reachable relative velocities are at least
+/// `v_min - D` fast, so the UAV dances about the station, roughly `(v_min - D) pi / w`
+/// per half-turn; the law holds station when that is less than the adapted orbit's
+/// excess radius (P8), e.g. a 12 m/s target in 13 m/s wind (`D = 9.6` m/s: about 2.4 m
+/// against a 73 m orbit).
+///
+/// **(P11) Minimum drift** (`minimum_drift`): for `D > v_max` nothing holds
+/// the range; `a = -v_max (p + dt d) / |p + dt d|` minimises the next sample's range.
+/// Downwind this heads into the drift at `v_max`: range rate `D - v_max`, the minimum.
+///
+/// **(P12) Air velocity for a relative velocity** (`air_for_rel_vel`): exact when
+/// `|v - d|` is in the band, else the course is kept at the nearest band edge (the
+/// root of `|s u - d| = V` nearest the wanted speed), else the closest reachable.
+///
+/// **(P13) Curvature feed-forward and lead.** The sampled UAV turns at the sample and
+/// then flies straight for `dt` (eq. 2): the relative path is a polygon
+/// `p_{k+1} = p_k + dt (a_k + d)`, with the target's predicted motion over the cycle
+/// (constant velocity, the only one [`GuidanceInput`] carries) inside `d`. The heading
+/// to hold over `[t, t + dt]` is therefore the chord's, not the orbit tangent's at `t`:
+/// near the circle the law aims with [`TangentAim::ChordMidpoint`], whose next vertex
+/// lies on `sqrt(R^2 + L^2 / 4)` with each chord tangent to the circle at its midpoint.
+/// The chord leads the tangent at `p_k` by the half turn angle `asin(L / 2 rho)`:
+/// that is the feed-forward of the orbit's curvature over one step.
+///
+/// **(P14) Turn-limited orbit** ([`InfeasibleOrbit::TurnLimited`], and the start of P15):
+/// instead of the (P8) circle, fly the *requested* circle with the chord-midpoint T+LVFG
+/// (P13) at the constant airspeed `v_min`. Where the circle needs more heading rate than
+/// the UAV has (the downwind side, P6) the sampled heading step saturates and the path
+/// widens outward; TVFG then brings it back. The closed loop settles into a non-circular
+/// pattern that every sample can fly (the UAV only ever turns within its limit) and that
+/// stays much closer to `R` than the (P9) circle: `v_min` makes the downwind heading rate
+/// `(v_min + D)^2 / (R v_min)` the smallest a constant airspeed can (P6), and the slow
+/// upwind side, where the UAV spends most of its time, lies on the circle. For issue 9's
+/// 5 m/s target (R = 30 m) the RMS about 30 m is 5.3 m (4.46 m/s drift: 3.9 m) against
+/// 13.6 m (10.6 m) on the (P9) circle. The pattern is not designed but emerges from the
+/// loop: over targets at 2-6 m/s it peaks less than 5 m beyond the (P9) circle (at 6 m/s
+/// about 52 m against 48.9 m).
+///
+/// **(P15) Receding-horizon plan** (the default, [`InfeasibleOrbit::RecedingHorizon`],
+/// `horizon`): the metric is the range at the samples, and the sampled model (P13,
+/// eq. 2) is known exactly, so the law plans the next `H` samples' heading changes
+/// `u_j` and airspeeds `V_j` to minimise
+/// `J = sum_{j=1..H} (|p_j| - R)^2 + eps sum_j ((V_j^0 dt (u_j - u_j^0))^2 + (dt (V_j - V_j^0))^2)`
+/// subject to `|u_j| <= w_lim(V_j) dt`, `V_j` in the band, with the drift held constant
+/// (the constant-velocity lead of P13), and flies the first move. `H` is one full turn at
+/// the turn limit, `ceil(2 pi / (w_lim(v_min) dt))` (12 samples at 30 deg/s, `dt = 1 s`),
+/// so every plan sees a whole downwind turn. A control step finer than a full turn in
+/// `MAX_HORIZON` samples is planned on that coarser grid
+/// (`plan_dt_s`, 0.5 s at 30 deg/s; issue 18): at 10-50 Hz the plan still
+/// spans a turn and the first planned heading and airspeed are flown, re-planned every
+/// control step. The start `(u^0, V^0)` is a law flown over
+/// the horizon in the model: (P14) in the turn-limited orbit; in a hold (P10) both the
+/// hold and (P14), refined separately, the cheaper plan flown. The second term
+/// (`eps = 1e-4`, i.e. 1 m of move change costs as much as 1 cm of range error) only
+/// breaks ties toward the start: on an exact hold every point of the circle has `J = 0`,
+/// and without it the UAV wanders along the circle with its airspeed jumping every
+/// sample. `refine` is a projected Gauss-Newton (Levenberg-Marquardt)
+/// iteration on the box of limits that only accepts steps lowering `J`, so the plan is
+/// never worse than its start over the horizon. The plan is a local optimum; it is not
+/// continuous in the state. Farther than one radius outside the circle the law flies the
+/// start's command (TVFG's approach).
+/// What it buys, measured: fig13's 5 m/s target 2.77 m RMS about 30 m (4.46 m/s drift:
+/// 1.85 m), half of (P14)'s, the target always in view from the orbit on. A scratch
+/// search for closed sampled patterns (periodic, 12-29 samples per period, SLSQP from
+/// random starts) found none better than 2.70 m for `D = 5 m/s` (1.82 m for 4.46 m/s),
+/// so (P15) is within 3% of the best patterns found. Below `v_min` in a hold (drift 6.5-7 m/s) it brings the RMS from 14-22 m
+/// (target out of view a fifth of the time) to 4-7 m; at 9.5 m/s from 1.7-2.0 to 0.25 m.
+/// Offering the hold start in the turn-limited orbit as well was measured worse (a
+/// 5 m/s target due east: 3.15 m against 2.83 m): the plan then flips between two
+/// patterns mid-turn.
+///
+/// **(P16) Never worse than the paper's law** (issue 18; [`TlvfgPlus::with_cruise_speed`]):
+/// told the cruise speed `V_c` at which the paper's T+LVFG would fly, the law flies, within
+/// one radius outside the circle, its own command (P7-P15) and the paper's T+LVFG at
+/// constant airspeeds `V_c` and `BASELINE_SPEEDS` = 9 airspeeds evenly across the band,
+/// each over the next `full_turn_steps` samples in the plan's model (P15), and
+/// flies T+LVFG's command at the cheapest airspeed when its predicted
+/// `J = sum_j (|p_j| - R)^2` is lower than its own (the refined plan's `J` where P15
+/// planned, else its own command flown over the horizon) by more than
+/// `GUARD_TIE_M2` = 1e-4 m^2; T+LVFG's commands it marks infeasible are not flown. This is a rollout over several
+/// base policies (Bertsekas, Tsitsiklis and Wu, "Rollout algorithms for combinatorial
+/// optimization", J. Heuristics 3, 1997): the command flown never has a higher predicted
+/// cost over the horizon than the paper's law's. Without
+/// `V_c`, as without a plan, it is not done. Measured over random configurations
+/// (`crates/guidance/tests/it/never_worse.rs`: R 20-80 m, target at rest or 2-12 m/s,
+/// wind 0-15 m/s, 15-60 deg/s, `V_c` in the 10-20 m/s band): the RMS about `R` within
+/// 2 % or 0.02 m of T+LVFG's and the share in view from the orbit on not lower, in every
+/// one of 600 draws (without it 4 of the first 40 were worse, at most 0.81 against
+/// 0.31 m). T+LVFG at `V_c` alone, compared in the nominal orbit only, left 8 of 400
+/// draws worse by 0.02-0.05 m (the two policies alternating); the grid gives margin.
+/// The sim tells the law the UAV's start speed, the speed it gives the paper's laws,
+/// except about a particle-filter estimate (a target on roads breaks the plan's
+/// constant-velocity model; there it took issue 16's road search over its bar: with
+/// misses in calm air the mean estimation RMS went from 5.1 to 10.7-12.6 m, one seed
+/// losing the target for a minute).
+///
+/// # Modes
+/// Each command reports its [`GuidanceMode`]: `Nominal` (requested orbit),
+/// `TurnLimited { min_circle_radius_m }` (P15, default, or P14) or `RadiusAdapted { radius_m }`
+/// (P8: smallest feasible circle) for an infeasible circle below `v_min`, `StationKeeping` (P10),
+/// `MinimumDrift` (P11). The mode is chosen from the drift and the limits each sample
+/// (`plan`; the position only breaks near-ties below `v_min`, as
+/// hysteresis). Within a mode the command is continuous in the state, except for the
+/// (P15) plan (a local optimum) and its switch at one radius outside the circle; where
+/// the mode changes it can jump (e.g. requested orbit to adapted radius as the drift
+/// grows). A (P15) hold reports `StationKeeping` whichever start won. At
+/// `D = v_max` station keeping and minimum drift coincide (`a = -d` at `v_max`), and the
+/// station lies on the circle the orbit would fly.
+///
+/// # Not done
+/// - The nominal orbit is not refined by (P15): it keeps the chord-midpoint polygon and its
+///   Prop. 3(i) sampled bias (0.41 m at `v_min`), which the plan could bring to about
+///   zero by putting the vertices on the circle, at the plan's cost on every sample.
+/// - A *crab orbit* exists where station keeping is used: for `v_min < D < v_max` the
+///   circle can be flown heading into the drift with a small relative speed
+///   `s <= min(D - v_min, v_max - D)` (airspeed `|s t_hat - d|` in the band, heading rate
+///   about `s^2 / (R D)`). The law holds station instead (simpler, range exactly `R`).
+/// - The lead uses the target's velocity only: [`GuidanceInput`] carries no acceleration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TlvfgPlus {
     radius_m: f64,
@@ -236,7 +237,7 @@ pub struct TlvfgPlus {
 #[non_exhaustive]
 pub enum InfeasibleOrbit {
     /// (P15) The (P14) pattern refined each sample by a receding-horizon plan of the next
-    /// [`horizon::full_turn_steps`] samples that keeps the sampled range nearest the
+    /// `full_turn_steps` samples that keeps the sampled range nearest the
     /// requested radius ([`GuidanceMode::TurnLimited`]; fig13, 5 m/s target: RMS 2.8 m
     /// about 30 m). Station keeping (P10) is refined the same way.
     #[default]
@@ -297,7 +298,7 @@ impl TlvfgPlus {
         self.direction
     }
 
-    /// The plan for this input's drift and limits ([`plan_orbit`]), with hysteresis by
+    /// The plan for this input's drift and limits (`plan_orbit`), with hysteresis by
     /// position near the hold/orbit boundary below `v_min`: where the hold's excursion
     /// and the adapted orbit's excess radius are within a factor 1.25 of each other, the
     /// law keeps to the pattern the UAV is nearer (range nearer the adapted radius: orbit;
@@ -305,7 +306,7 @@ impl TlvfgPlus {
     /// noisy target) does not flip the mode every sample. (With the default
     /// [`InfeasibleOrbit::TurnLimited`] both patterns lie near the standoff radius, so
     /// close calls mostly keep station.)
-    pub fn plan(&self, input: &GuidanceInput) -> OrbitPlan {
+    pub(crate) fn plan(&self, input: &GuidanceInput) -> OrbitPlan {
         let plan = plan_orbit(
             self.radius_m,
             self.direction,
@@ -366,8 +367,8 @@ impl TlvfgPlus {
     }
 
     /// (P15) Receding-horizon plan: within one radius outside the circle, each of the
-    /// `starts` (laws flown over the next [`horizon::full_turn_steps`] samples) is refined
-    /// by [`horizon::refine`], and the first move of the cheapest plan is flown, reported
+    /// `starts` (laws flown over the next `full_turn_steps` samples) is refined
+    /// by `refine`, and the first move of the cheapest plan is flown, reported
     /// in the first start's mode, with its predicted cost; farther out, and for a model it
     /// cannot plan for, the first start's command and no cost.
     fn receding_command(
@@ -407,7 +408,7 @@ impl TlvfgPlus {
         }
     }
 
-    /// The plan's input (the control input on the grid of [`horizon::plan_dt_s`]), its
+    /// The plan's input (the control input on the grid of `plan_dt_s`), its
     /// model and horizon, when the UAV is within one radius outside the circle and the
     /// model can be planned for (P15); else `None`.
     fn plan_grid(
@@ -441,10 +442,10 @@ impl TlvfgPlus {
 
     /// (P16) Never worse than the paper's law: `own` (this law's command, with its
     /// predicted cost over the horizon if it planned one) against the paper's T+LVFG at
-    /// the cruise speed and at [`BASELINE_SPEEDS`] constant airspeeds across the band,
-    /// each flown over the next [`horizon::full_turn_steps`] samples in the plan's model
+    /// the cruise speed and at `BASELINE_SPEEDS` constant airspeeds across the band,
+    /// each flown over the next `full_turn_steps` samples in the plan's model
     /// (P15). The T+LVFG command of the cheapest is flown when its predicted cost is lower
-    /// than `own`'s by more than [`GUARD_TIE_M2`] (an unplanned `own`, `own_law`'s, is
+    /// than `own`'s by more than `GUARD_TIE_M2` (an unplanned `own`, `own_law`'s, is
     /// flown over the horizon too), in `own`'s mode; else `own`. Without a cruise speed,
     /// farther than one radius outside the circle, and for a model it cannot plan for,
     /// `own`.
@@ -575,7 +576,7 @@ impl GuidanceLaw for TlvfgPlus {
             .field(rel_pos)
     }
 
-    /// Plans ([`TlvfgPlus::plan`]) and flies the mode chosen. Always finite. The receding
+    /// Chooses the mode from the drift and the limits and flies it. Always finite. The receding
     /// horizon's working memory (31 KB) is then on the stack; [`TlvfgPlus::command_with`]
     /// takes it from the caller.
     fn command(&self, input: &GuidanceInput) -> GuidanceCommand {
@@ -596,7 +597,6 @@ impl TlvfgPlus {
     /// ```
     /// use glam::DVec2;
     /// use standoff_guidance::*;
-    /// use standoff_guidance::plus::horizon::HorizonScratch;
     /// let law = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
     /// let mut scratch = Box::new(HorizonScratch::new());
     /// let input = GuidanceInput { rel_pos: DVec2::new(33.0, 4.0), target_vel: DVec2::new(5.0, 0.0),
@@ -655,6 +655,7 @@ pub(crate) mod tests {
     use super::*;
     use crate::UavLimits;
     use approx::assert_abs_diff_eq;
+    use proptest::prelude::*;
 
     /// Issue 9's UAV: 10-20 m/s, 30 deg/s (the fixture of the plus unit tests).
     pub(crate) fn band_limits() -> UavLimits {
@@ -759,6 +760,49 @@ pub(crate) mod tests {
             assert_eq!(a.mode, GuidanceMode::StationKeeping);
             assert!(matches!(b.mode, GuidanceMode::RadiusAdapted { .. }));
         }
+    }
+
+    fn direction() -> impl Strategy<Value = OrbitDirection> {
+        prop_oneof![Just(OrbitDirection::Ccw), Just(OrbitDirection::Cw)]
+    }
+
+    fn point(span: f64) -> impl Strategy<Value = DVec2> {
+        (-span..span, -span..span).prop_map(|(x, y)| DVec2::new(x, y))
+    }
+
+    proptest! {
+    /// (P15) where it plans (within one radius outside the circle, drift below `v_min`,
+    /// ordinary limits): the command is finite, in the speed band, and (turn-limited or
+    /// hold) a heading the UAV reaches in one step of the plan's grid, so the planned
+    /// first move is flown exactly at that grid (in one control step when it is the grid).
+    #[test]
+    fn receding_horizon_commands_are_flyable(
+        rel_pos in point(60.0), drift in point(9.0), heading in -4.0..4.0f64,
+        r in 10.0..80.0f64, dir in direction(), vmin in 5.0..15.0f64, band in 0.0..10.0f64,
+        wmax_deg in 5.0..60.0f64, dt in 0.2..2.0f64,
+    ) {
+        let limits = UavLimits {
+            speed_min_m_s: vmin,
+            speed_max_m_s: vmin + band,
+            turn_rate_max_rad_s: wmax_deg.to_radians(),
+            min_turn_radius_m: None,
+        };
+        prop_assume!(rel_pos.length() <= 2.0 * r); // the plan's zone: one radius outside
+        prop_assume!(drift.length() < vmin);
+        let uav = UavState::new(rel_pos, heading, vmin);
+        let input = GuidanceInput { rel_pos, target_vel: -drift, wind_vel: DVec2::ZERO, uav, limits, dt_s: dt };
+        let cmd = TlvfgPlus::new(r, dir).command(&input);
+        prop_assert!(cmd.heading_rad.is_finite() && cmd.speed_m_s.is_finite());
+        prop_assert!(cmd.speed_m_s >= vmin && cmd.speed_m_s <= vmin + band);
+        use GuidanceMode::{StationKeeping, TurnLimited};
+        if matches!(cmd.mode, TurnLimited { .. } | StationKeeping) {
+            // One step of the plan's grid (the control step, or the coarser grid of
+            // `plan_dt_s` when that is finer).
+            let plan_dt = horizon::plan_dt_s(&limits, dt);
+            let turn = standoff_geometry::angle_diff(heading, cmd.heading_rad).abs();
+            prop_assert!(turn <= wmax_deg.to_radians() * plan_dt + 1e-9, "{:?} turn {}", cmd.mode, turn);
+        }
+    }
     }
 
     #[test]

@@ -53,15 +53,7 @@ pub(crate) fn schedule_at(
 ///
 /// Edges: zero when the air velocity `s t_hat - d` is zero (no heading defined) or the
 /// radius is not positive; non-finite input gives 0.
-///
-/// ```
-/// use glam::DVec2;
-/// use standoff_guidance::OrbitDirection;
-/// use standoff_guidance::plus::orbit::heading_rate_rad_s;
-/// // Calm air: the heading turns with the orbit, s / R.
-/// let w = heading_rate_rad_s(30.0, DVec2::X, 15.0, 0.0, DVec2::ZERO, OrbitDirection::Ccw);
-/// assert!((w - 0.5).abs() < 1e-12);
-/// ```
+#[cfg(test)]
 pub fn heading_rate_rad_s(
     radius_m: f64,
     rel_pos_dir: DVec2,
@@ -96,16 +88,7 @@ pub fn heading_rate_rad_s(
 ///
 /// Edges: `+inf` when some phase cannot be flown at all (eq. P7 gives no airspeed) or the
 /// turn-rate limit is zero; a non-finite drift counts as zero.
-///
-/// ```
-/// use glam::DVec2;
-/// use standoff_guidance::{OrbitDirection, UavLimits};
-/// use standoff_guidance::plus::orbit_turn_ratio;
-/// // Calm air, stationary target, 14 m/s: the turn-limit radius V / w.
-/// let limits = UavLimits::constant_speed(14.0, 30f64.to_radians());
-/// let r_min = orbit_turn_ratio(DVec2::ZERO, 14.0, OrbitDirection::Ccw, &limits);
-/// assert!((r_min - 14.0 / 30f64.to_radians()).abs() < 1e-9);
-/// ```
+#[cfg(test)]
 pub fn orbit_turn_ratio(
     drift_vel: DVec2,
     rel_speed_m_s: f64,
@@ -326,7 +309,7 @@ impl<'a> OrbitSamples<'a> {
 ///
 /// ```
 /// use standoff_guidance::UavLimits;
-/// use standoff_guidance::plus::forward_orbit_radius_bound_m;
+/// use standoff_guidance::forward_orbit_radius_bound_m;
 /// let limits = UavLimits { speed_min_m_s: 10.0, speed_max_m_s: 20.0,
 ///     turn_rate_max_rad_s: 30f64.to_radians(), min_turn_radius_m: None };
 /// // A target at 5 m/s in calm air: no forward orbit below 42.97 m.
@@ -761,5 +744,20 @@ mod tests {
             forward_orbit_radius_bound_m(0.0, &UavLimits::constant_speed(0.0, 1.0)),
             f64::INFINITY
         );
+    }
+
+    #[test]
+    fn turn_ratio_in_calm_air_is_the_turn_radius() {
+        // Calm air, stationary target, 14 m/s: the turn-limit radius V / w.
+        let limits = UavLimits::constant_speed(14.0, 30f64.to_radians());
+        let r_min = orbit_turn_ratio(DVec2::ZERO, 14.0, OrbitDirection::Ccw, &limits);
+        assert!((r_min - 14.0 / 30f64.to_radians()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn heading_rate_in_calm_air_follows_the_orbit() {
+        // Calm air: the heading turns with the orbit, s / R.
+        let w = heading_rate_rad_s(30.0, DVec2::X, 15.0, 0.0, DVec2::ZERO, OrbitDirection::Ccw);
+        assert!((w - 0.5).abs() < 1e-12);
     }
 }

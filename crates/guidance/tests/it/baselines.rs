@@ -6,8 +6,9 @@
 
 use glam::DVec2;
 use proptest::prelude::*;
-use standoff_guidance::baseline::npfg::{Npfg, bearing_feasibility};
-use standoff_guidance::{GuidanceInput, GuidanceLaw, L1, OrbitDirection, UavLimits, UavState};
+use standoff_guidance::{
+    GuidanceInput, GuidanceLaw, L1, L1Params, Npfg, OrbitDirection, UavLimits, UavState,
+};
 
 fn band(v_min: f64, v_max: f64, turn_deg_s: f64) -> UavLimits {
     UavLimits {
@@ -60,18 +61,6 @@ fn fly_from_300_m(law: &dyn GuidanceLaw, limits: UavLimits, duration_s: f64) -> 
 
 fn tail(ranges: &[f64], share: f64) -> &[f64] {
     &ranges[((1.0 - share) * ranges.len() as f64) as usize..]
-}
-
-/// IROS 2019 eq. 10: feasibility 1 when the cross wind is at least the buffer below the
-/// airspeed, 0 when it reaches the airspeed, and 0 for a wind at least as fast as the
-/// airspeed with a component against the bearing.
-#[test]
-fn npfg_bearing_feasibility_is_the_papers() {
-    assert_eq!(bearing_feasibility(5.0, 1.0, 15.0, 8.0), 1.0);
-    assert_eq!(bearing_feasibility(15.0, 1.0, 15.0, 20.0), 0.0);
-    assert_eq!(bearing_feasibility(0.0, -16.0, 15.0, 16.0), 0.0);
-    let half = bearing_feasibility(14.25, 0.0, 15.0, 14.25);
-    assert!((half - 0.5).abs() < 1e-12, "{half}"); // sin^2(pi/4)
 }
 
 /// Wind above the maximum airspeed (IROS 2019 section IV, "run-away prevention"): NPFG
@@ -220,7 +209,7 @@ fn l1_captures_the_circle_from_outside_and_inside() {
 fn l1_steady_state_radius() {
     for period in [10.0, 17.0, 25.0] {
         let params = {
-            let mut p = standoff_guidance::baseline::l1::L1Params::default();
+            let mut p = L1Params::default();
             p.period_s = period;
             p
         };

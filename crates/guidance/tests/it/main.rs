@@ -1,6 +1,7 @@
 //! Integration tests of standoff-guidance: the discrete loop against Prop. 3, wind and
 //! target motion, infeasible orbits, and property tests of the fields and commands.
 
+mod api;
 mod baselines;
 mod efficiency;
 mod flight;

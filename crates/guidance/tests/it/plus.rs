@@ -3,10 +3,9 @@
 
 use approx::assert_abs_diff_eq;
 use glam::DVec2;
-use standoff_guidance::plus::forward_orbit_radius_bound_m;
 use standoff_guidance::{
     GuidanceLaw, GuidanceMode, InfeasibleOrbit, OrbitDirection, TPlusLvfg, TlvfgPlus, UavLimits,
-    UavState, asb_bound_tlvfg,
+    UavState, asb_bound_tlvfg, forward_orbit_radius_bound_m,
 };
 
 use crate::flight::Flight;

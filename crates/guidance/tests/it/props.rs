@@ -3,10 +3,9 @@
 
 use glam::DVec2;
 use proptest::prelude::*;
-use standoff_guidance::wind::solve_heading;
 use standoff_guidance::{
     GuidanceInput, GuidanceLaw, L1, Lvfg, Npfg, OrbitDirection, TPlusLvfg, TangentAim, TlvfgPlus,
-    Tvfg, UavLimits, UavState,
+    Tvfg, UavLimits, UavState, solve_heading,
 };
 
 fn direction() -> impl Strategy<Value = OrbitDirection> {
@@ -121,39 +120,6 @@ proptest! {
             if dt > 0.0 && dt.is_finite() {
                 prop_assert!(next.heading_rad.is_finite() && next.speed_m_s.is_finite());
             }
-        }
-    }
-
-    /// (P15) where it plans (within one radius outside the circle, drift below `v_min`,
-    /// ordinary limits): the command is finite, in the speed band, and (turn-limited or
-    /// hold) a heading the UAV reaches in one step of the plan's grid, so the planned
-    /// first move is flown exactly at that grid (in one control step when it is the grid).
-    #[test]
-    fn receding_horizon_commands_are_flyable(
-        rel_pos in point(60.0), drift in point(9.0), heading in -4.0..4.0f64,
-        r in 10.0..80.0f64, dir in direction(), vmin in 5.0..15.0f64, band in 0.0..10.0f64,
-        wmax_deg in 5.0..60.0f64, dt in 0.2..2.0f64,
-    ) {
-        let limits = UavLimits {
-            speed_min_m_s: vmin,
-            speed_max_m_s: vmin + band,
-            turn_rate_max_rad_s: wmax_deg.to_radians(),
-            min_turn_radius_m: None,
-        };
-        prop_assume!(rel_pos.length() <= 2.0 * r); // the plan's zone: one radius outside
-        prop_assume!(drift.length() < vmin);
-        let uav = UavState::new(rel_pos, heading, vmin);
-        let input = GuidanceInput { rel_pos, target_vel: -drift, wind_vel: DVec2::ZERO, uav, limits, dt_s: dt };
-        let cmd = TlvfgPlus::new(r, dir).command(&input);
-        prop_assert!(cmd.heading_rad.is_finite() && cmd.speed_m_s.is_finite());
-        prop_assert!(cmd.speed_m_s >= vmin && cmd.speed_m_s <= vmin + band);
-        use standoff_guidance::GuidanceMode::{StationKeeping, TurnLimited};
-        if matches!(cmd.mode, TurnLimited { .. } | StationKeeping) {
-            // One step of the plan's grid (the control step, or the coarser grid of
-            // `plan_dt_s` when that is finer).
-            let plan_dt = standoff_guidance::plus::horizon::plan_dt_s(&limits, dt);
-            let turn = standoff_geometry::angle_diff(heading, cmd.heading_rad).abs();
-            prop_assert!(turn <= wmax_deg.to_radians() * plan_dt + 1e-9, "{:?} turn {}", cmd.mode, turn);
         }
     }
 

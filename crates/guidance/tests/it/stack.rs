@@ -19,10 +19,9 @@ use std::hint::black_box;
 use std::process::Command;
 
 use glam::DVec2;
-use standoff_guidance::plus::horizon::{HorizonModel, HorizonScratch, MAX_HORIZON, Move, refine};
 use standoff_guidance::{
-    GuidanceInput, GuidanceLaw, InfeasibleOrbit, Lvfg, OrbitDirection, TPlusLvfg, TangentAim,
-    TlvfgPlus, Tvfg, UavLimits, UavState,
+    GuidanceInput, GuidanceLaw, HorizonScratch, InfeasibleOrbit, L1, Lvfg, Npfg, OrbitDirection,
+    TPlusLvfg, TangentAim, TlvfgPlus, Tvfg, UavLimits, UavState,
 };
 
 /// The stack one command may use (bytes): flight-controller tasks often have 4-16 KB.
@@ -40,32 +39,8 @@ const THREAD_STACK: usize = 256 * 1024;
 /// Bytes of the local in each recursion frame.
 const PAD: usize = 64;
 
-/// The case `name`: what it runs, built before the descent (a law and its input, or a
-/// receding-horizon refinement alone).
+/// The case `name`: what it runs, built before the descent (a law and its input).
 fn case(name: &str) -> Option<Box<dyn Fn() + Send>> {
-    if let Some(h) = name.strip_prefix("refine-") {
-        let h: usize = h.parse().ok()?;
-        let model = HorizonModel {
-            rel_pos: DVec2::new(30.0, 0.0),
-            heading_rad: 1.7,
-            drift_vel: DVec2::new(-5.0, 0.0),
-            dt_s: 1.0,
-            radius_m: 30.0,
-            limits: UavLimits {
-                speed_min_m_s: 10.0,
-                speed_max_m_s: 20.0,
-                turn_rate_max_rad_s: 30f64.to_radians(),
-                min_turn_radius_m: None,
-            },
-        };
-        return Some(Box::new(move || {
-            let mut plan = [Move {
-                turn_rad: 0.1,
-                speed_m_s: 12.0,
-            }; MAX_HORIZON];
-            black_box(refine(black_box(&model), &mut plan[..h]));
-        }));
-    }
     if let Some(law_name) = name.strip_suffix("+scratch") {
         // tlvfg-plus with the receding horizon's working memory off the stack.
         let (_, input) = law_case(law_name)?;
@@ -146,6 +121,14 @@ fn law_case(name: &str) -> Option<(Box<dyn GuidanceLaw + Send>, GuidanceInput)> 
         "tlvfg-chord" => (
             Box::new(TPlusLvfg::new(30.0, ccw).with_aim(TangentAim::ChordMidpoint)),
             input(out, 0.0, target, calm, 1.0),
+        ),
+        "npfg" => (
+            Box::new(Npfg::new(30.0, ccw, 14.0)),
+            input(out, 0.0, target, DVec2::new(4.0, 3.0), 1.0),
+        ),
+        "l1" => (
+            Box::new(L1::new(30.0, ccw)),
+            input(out, 0.0, target, DVec2::new(4.0, 3.0), 1.0),
         ),
         "plus-nominal" => (Box::new(plus), input(near, 90.0, calm, calm, 0.25)),
         "plus-receding-orbit" => (Box::new(plus), input(near, 90.0, target, calm, 0.25)),
@@ -261,6 +244,8 @@ fn every_command_fits_in_8_kb_of_stack() {
         "tvfg",
         "tlvfg",
         "tlvfg-chord",
+        "npfg",
+        "l1",
         "plus-nominal",
         "plus-turn-limited",
         "plus-adapt",
@@ -271,7 +256,7 @@ fn every_command_fits_in_8_kb_of_stack() {
         "plus-receding-orbit-dt1+scratch",
     ];
     // Within SCRATCH_ON_STACK: the receding horizon with its 31 KB working memory on the
-    // stack (`GuidanceLaw::command` of tlvfg-plus where it plans, `refine`), whatever the
+    // stack (`GuidanceLaw::command` of tlvfg-plus where it plans), whatever the
     // plan's length (dt 1 s: 12 samples, 0.8 s: 15, 0.25 s: 24).
     let on_stack = [
         "plus-receding-orbit",
@@ -279,8 +264,6 @@ fn every_command_fits_in_8_kb_of_stack() {
         "plus-receding-orbit-dt1",
         "plus-receding-hold-dt1",
         "plus-receding-orbit-dt0.8",
-        "refine-12",
-        "refine-24",
     ];
     let mut report = String::new();
     let mut over = Vec::new();

@@ -291,7 +291,7 @@ fn infeasible_orbit_key_selects_the_pattern() {
 
 /// Issue 18, the rate the aircraft flies at: plus-fig13-target05-wind00 (target at 5 m/s,
 /// R = 30 m) with only `dt_s` and the planning cycle changed, from 1 Hz to 50 Hz. With the
-/// plan on its full-turn grid (`standoff_guidance::plus::horizon::plan_dt_s`) tlvfg-plus
+/// plan on its full-turn grid (the private `plan_dt_s` of its receding horizon) tlvfg-plus
 /// keeps the target in view at every rate and its `standoff_rms_m` within 3.3 m (issue
 /// 18 asks for 3 m: 2.64-2.89 m at 0.25-1 s, 3.02-3.25 m at 0.02-0.1 s; it was 6.58 m at
 /// 0.02 s), far below T+LVFG's 12.4 m.
