@@ -112,6 +112,7 @@ pub(crate) struct UavFile {
     pub standoff_radius_m: Option<f64>,
     pub direction: Option<String>,
     pub infeasible_orbit: Option<String>,
+    pub tangent_aim: Option<String>,
     pub fov_radius_m: Option<f64>,
     pub detection_probability: Option<f64>,
     pub measurement_noise_std_m: Option<f64>,

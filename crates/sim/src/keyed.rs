@@ -1,12 +1,12 @@
 //! Scenario keys whose value is one of a fixed set of words (`law = "tlvfg"`): one trait,
 //! one decoder, and every accepted-values message generated from the list of values.
 //!
-//! Eight keys are decoded this way: `uavs[].law` ([`LawKind`](crate::LawKind)),
+//! Nine keys are decoded this way: `uavs[].law` ([`LawKind`](crate::LawKind)),
 //! `uavs[].direction` ([`OrbitDirection`]), `uavs[].infeasible_orbit`
-//! ([`InfeasibleOrbit`]), `target.model`, `predictor.motion`, `predictor.reachable_model`
+//! ([`InfeasibleOrbit`]), `uavs[].tangent_aim` ([`TangentAim`]), `target.model`, `predictor.motion`, `predictor.reachable_model`
 //! ([`ReachableModel`]), `obstacles[].shape` and `avoidance.planner`.
 
-use standoff_guidance::{InfeasibleOrbit, OrbitDirection};
+use standoff_guidance::{InfeasibleOrbit, OrbitDirection, TangentAim};
 use standoff_predict::ReachableModel;
 
 /// A value that a scenario file names by one of a fixed set of keys.
@@ -61,6 +61,22 @@ impl Keyed for OrbitDirection {
         match self {
             Self::Ccw => "ccw",
             Self::Cw => "cw",
+        }
+    }
+}
+
+impl Keyed for TangentAim {
+    const WHAT: &'static str = "tangent aim";
+    /// The default (the paper's) first.
+    const ALL: &'static [Self] = &[Self::TangentPoint, Self::ChordMidpoint];
+
+    fn key(self) -> &'static str {
+        match self {
+            Self::TangentPoint => "tangent-point",
+            Self::ChordMidpoint => "chord-midpoint",
+            // An aim `standoff-guidance` added after `ALL` (the enum is `#[non_exhaustive]`):
+            // never decoded from a file, so never written either.
+            _ => "unknown",
         }
     }
 }

@@ -29,8 +29,8 @@ impl Law {
         let dir = cfg.direction;
         match cfg.law {
             LawKind::Lvfg => Self::Lvfg(Lvfg::new(radius_m, dir)),
-            LawKind::Tvfg => Self::Tvfg(Tvfg::new(radius_m, dir)),
-            LawKind::TLvfg => Self::TLvfg(TPlusLvfg::new(radius_m, dir)),
+            LawKind::Tvfg => Self::Tvfg(Tvfg::new(radius_m, dir).with_aim(cfg.tangent_aim)),
+            LawKind::TLvfg => Self::TLvfg(TPlusLvfg::new(radius_m, dir).with_aim(cfg.tangent_aim)),
             LawKind::TLvfgPlus => Self::TLvfgPlus(
                 TlvfgPlus::new(radius_m, dir).with_infeasible_orbit(cfg.infeasible_orbit),
             ),

@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use glam::DVec2;
 use serde::Serialize;
-use standoff_guidance::{InfeasibleOrbit, OrbitDirection, UavLimits, UavState};
+use standoff_guidance::{InfeasibleOrbit, OrbitDirection, TangentAim, UavLimits, UavState};
 use standoff_predict::{ParticlePredictor, SensorModel};
 use standoff_targets::{RoadMotion, RoadNetwork};
 
@@ -161,6 +161,10 @@ pub struct UavConfig {
     /// What `tlvfg-plus` flies when the requested circle cannot be flown (key
     /// `infeasible_orbit`; the default for every other law, which ignores it).
     pub infeasible_orbit: InfeasibleOrbit,
+    /// Where `tvfg` and `tlvfg` aim outside the circle (key `tangent_aim`: the paper's
+    /// tangent point, or the sample-aware chord midpoint; the default for every other law,
+    /// which ignores it).
+    pub tangent_aim: TangentAim,
     /// State at t = 0 (heading in rad, speed in m/s).
     pub start: UavState,
     /// Speed and turn limits.

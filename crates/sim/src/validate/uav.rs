@@ -1,6 +1,8 @@
 //! Validation of `[[uavs]]`: limits, heading, sensor, and the doubtful-input warnings.
 
-use standoff_guidance::{InfeasibleOrbit, OrbitDirection, UavLimits, UavState, orbit_feasible};
+use standoff_guidance::{
+    InfeasibleOrbit, OrbitDirection, TangentAim, UavLimits, UavState, orbit_feasible,
+};
 
 use super::{Checker, Rule, show};
 use crate::file::UavFile;
@@ -101,6 +103,22 @@ impl Checker<'_> {
                 None
             }
             Some(key) => self.keyed(key, &orbit_key),
+        };
+        let aim_key = p.key("tangent_aim");
+        let tangent_aim = match u.tangent_aim.as_deref() {
+            None => Some(TangentAim::default()),
+            Some(key) if law.is_some_and(|l| !matches!(l, LawKind::Tvfg | LawKind::TLvfg)) => {
+                self.problem(
+                    &aim_key,
+                    format!(
+                        "{key:?} is for laws {:?} and {:?} only; remove the key or change the law",
+                        LawKind::Tvfg.key(),
+                        LawKind::TLvfg.key()
+                    ),
+                );
+                None
+            }
+            Some(key) => self.keyed(key, &aim_key),
         };
         let pos_key = p.key("position_m");
         let pos = self
@@ -252,6 +270,7 @@ impl Checker<'_> {
             law: law?,
             direction: direction?,
             infeasible_orbit: infeasible_orbit?,
+            tangent_aim: tangent_aim?,
             start: UavState {
                 pos: pos?,
                 heading_rad: standoff_geometry::wrap_angle(heading?),

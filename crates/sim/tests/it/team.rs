@@ -163,10 +163,11 @@ fn the_phase_law_holds_the_bars_and_the_team_table_is_measured() {
     check_block("team", &table);
 }
 
-/// The worst UAV's `standoff_rms_m` the phase law is held to in the 2-4 UAV scenarios (m):
-/// the bar is 1 m; the paper's T+LVFG settles some UAVs of the calm-air teams into
-/// a sampled two-cycle 1.4 m out (docs/results.md, `team`), which this bound admits.
-const STANDOFF_RMS_BAR_M: f64 = 1.1;
+/// The worst UAV's `standoff_rms_m` the phase law is held to in the 2-4 UAV scenarios (m),
+/// the bar. The scenarios fly T+LVFG with the chord-midpoint aim: with the paper's
+/// tangent aim some members of the calm-air teams settle into the sampled two-cycle 1.37 m
+/// out (1.07-1.08 m RMS, docs/results.md, `team`).
+const STANDOFF_RMS_BAR_M: f64 = 1.0;
 
 #[test]
 fn a_lossy_link_still_locks_and_a_lost_member_is_noticed_and_the_rest_respace() {

@@ -450,3 +450,36 @@ fn infeasible_orbit_choice_is_checked_and_for_tlvfg_plus_only() {
         "{e:?}"
     );
 }
+
+#[test]
+fn tangent_aim_is_checked_and_for_tvfg_and_tlvfg_only() {
+    // The base file flies tlvfg.
+    let with = |text: &str, v: &str| {
+        text.replacen(
+            "standoff_radius_m = 30.0",
+            &format!("standoff_radius_m = 30.0\ntangent_aim = \"{v}\""),
+            1,
+        )
+    };
+    let tvfg = edit("law = \"tlvfg\"", "law = \"tvfg\"");
+    for base in [BASE.to_string(), tvfg] {
+        for aim in ["tangent-point", "chord-midpoint"] {
+            let s = standoff_sim::parse_scenario(&with(&base, aim), Path::new("ok.toml")).unwrap();
+            assert_eq!(s.uavs()[0].tangent_aim.key(), aim);
+        }
+    }
+    let e = errors(&with(BASE, "midpoint"));
+    assert_eq!(e.len(), 1, "{e:?}");
+    assert!(
+        e[0].starts_with("scenarios/bad.toml: uavs[0].tangent_aim: unknown tangent aim \"midpoint\", expected \"tangent-point\" or \"chord-midpoint\""),
+        "{e:?}"
+    );
+    let e = errors(&with(
+        &edit("law = \"tlvfg\"", "law = \"lvfg\""),
+        "chord-midpoint",
+    ));
+    assert!(
+        e[0].starts_with("scenarios/bad.toml: uavs[0].tangent_aim: \"chord-midpoint\" is for laws \"tvfg\" and \"tlvfg\" only"),
+        "{e:?}"
+    );
+}
