@@ -110,6 +110,6 @@ pub use predictor::{
     Estimate, ParticlePredictor, PredictorConfig, Reinitialisation, TargetPrior, UpdateReport,
 };
 pub use reachable::{ReachLimits, ReachableModel, ReachableRegion};
-pub use search::{HorizonSearch, SearchPlan, SearchSettings, SearchUav};
+pub use search::{HorizonSearch, SearchPlan, SearchSettings, SearchUav, TeammateView};
 pub use segment_index::SegmentCoverageIndex;
 pub use sensor::{Observation, SensorModel};

@@ -33,6 +33,22 @@
 //!
 //! The cost is `O(steps * max_particles * branches)` plus predicting the subsample, bounded
 //! whatever the cloud's size (docs/performance.md).
+//!
+//! # Joint plans for a team ([`HorizonSearch::plan_joint`], eq. J1-J2)
+//!
+//! A team chooses greedily, one UAV after the other: each scores its branches by the
+//! weight the views its teammates already chose leave uncovered. Teammate `j`'s view is
+//! centred at `c_j(t_k)` at each look-ahead step ([`TeammateView`]); particle `i` escapes
+//! the teammates at step `k` with (J1)
+//! `o_ik = prod_j (1 - P_d,j [|p_i(t_k) - c_j(t_k)| <= R_j])`, and the team's survival
+//! through step `k` is `T_ik = prod_{l <= k} o_il`. With the UAV's own plan its survival
+//! is `T_ik s_ik`, and the plan's score is the gain of the team's discounted probability of
+//! at least one detection (J2):
+//! `sum_k gamma^t_k sum_i w_i (T_i,k-1 s_i,k-1 (1 - o_ik m_ik) - T_i,k-1 (1 - o_ik))`
+//! (`m_ik = 1 - P_d [|p_i(t_k) - u(t_k)| <= R_c]`, so `s_ik = s_i,k-1 m_ik`): the team's
+//! score with the plan minus its score without. Adding a looker never delays the first
+//! detection, so the gain is never negative; without teammates it is step 4's score.
+//! The extra cost is `O(steps * max_particles * (teammates + branches))`.
 
 use glam::DVec2;
 use rand_pcg::Pcg64;
@@ -92,6 +108,19 @@ pub struct SearchUav {
     pub detection_probability: f64,
 }
 
+/// A teammate's view along the look-ahead, for [`HorizonSearch::plan_joint`] (eq. J1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TeammateView<'a> {
+    /// Centre of its field of view at each look-ahead step `t_k = (k + 1) step_s` from now,
+    /// m ([`HorizonSearch::steps`] points; a shorter list holds its last point, an empty one
+    /// covers nothing).
+    pub centres: &'a [DVec2],
+    /// Its field-of-view radius, m.
+    pub fov_radius_m: f64,
+    /// Its probability of detecting a target in view (clamped to `[0, 1]`).
+    pub detection_probability: f64,
+}
+
 /// The chosen plan.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SearchPlan {
@@ -99,9 +128,10 @@ pub struct SearchPlan {
     pub aim: DVec2,
     /// The branch's point at the horizon, m.
     pub goal: DVec2,
-    /// The plan's score (see the module docs), in `[0, 1]`.
+    /// The plan's score (see the module docs), in `[0, 1]`; with teammates, the team's gain
+    /// (eq. J2).
     pub score: f64,
-    /// The probability of detecting the target at least once along the plan.
+    /// The probability that this UAV detects the target at least once along the plan.
     pub detection_probability: f64,
     /// Weight share of the chosen branch at the horizon.
     pub branch_weight: f64,
@@ -141,7 +171,12 @@ pub struct HorizonSearch {
     /// Branch tracks, branch-major: `branches * steps`.
     tracks: Vec<DVec2>,
     survival: Vec<f64>,
-    path: Vec<DVec2>,
+    scratch_path: Vec<DVec2>,
+    /// The chosen plan's path (one point per step).
+    best_path: Vec<DVec2>,
+    /// With teammates: `o_ik` of eq. J1, step-major, and the team's survival `T_i`.
+    escape: Vec<f64>,
+    team: Vec<f64>,
     previous_goal: Option<DVec2>,
 }
 
@@ -176,7 +211,10 @@ impl HorizonSearch {
             modes: Modes::new(),
             tracks: Vec::new(),
             survival: Vec::new(),
-            path: Vec::new(),
+            scratch_path: Vec::new(),
+            best_path: Vec::new(),
+            escape: Vec::new(),
+            team: Vec::new(),
             previous_goal: None,
         }
     }
@@ -191,6 +229,18 @@ impl HorizonSearch {
         self.previous_goal = None;
     }
 
+    /// The number of look-ahead steps, `ceil(horizon_s / step_s)` (at most 1000): step `k`
+    /// (from 0) looks `(k + 1) step_s` ahead.
+    pub fn steps(&self) -> usize {
+        ((self.settings.horizon_s / self.settings.step_s).ceil() as usize).clamp(1, 1000)
+    }
+
+    /// The UAV's position at each look-ahead step of the last plan returned (empty before
+    /// the first, and after a plan that returned `None`).
+    pub fn path(&self) -> &[DVec2] {
+        &self.best_path
+    }
+
     /// The plan for `uav` against the cloud of `pf` (see the module docs); `None` for an
     /// empty cloud or when no branch can be formed (all weights zero).
     pub fn plan(
@@ -199,8 +249,23 @@ impl HorizonSearch {
         uav: &SearchUav,
         rng: &mut Pcg64,
     ) -> Option<SearchPlan> {
+        self.plan_joint(pf, uav, &[], rng)
+    }
+
+    /// The plan for `uav` in a team whose members before it chose the views `teammates`
+    /// (eq. J1-J2 in the module docs): each branch scored by the team's gain. With no
+    /// teammates this is [`HorizonSearch::plan`], result for result; with teammates the
+    /// same random numbers are drawn, so a plan depends on them only through its score.
+    pub fn plan_joint(
+        &mut self,
+        pf: &ParticlePredictor,
+        uav: &SearchUav,
+        teammates: &[TeammateView<'_>],
+        rng: &mut Pcg64,
+    ) -> Option<SearchPlan> {
+        self.best_path.clear();
         let s = self.settings;
-        let steps = ((s.horizon_s / s.step_s).ceil() as usize).clamp(1, 1000);
+        let steps = self.steps();
         let ahead = match &mut self.ahead {
             Some(a) => {
                 a.subsample_from(pf, s.max_particles, rng);
@@ -248,20 +313,47 @@ impl HorizonSearch {
                 }
             }
         }
+        let base = if teammates.is_empty() {
+            None
+        } else {
+            escapes(&self.snapshots, n, teammates, &mut self.escape);
+            Some(team_score(
+                &self.escape,
+                weights,
+                total,
+                s.step_s,
+                &mut self.team,
+            ))
+        };
         let mut best: Option<(f64, usize, SearchPlan)> = None;
         for (b, &weight) in branch_w.iter().enumerate().take(branches) {
             let track = &self.tracks[b * steps..(b + 1) * steps];
             let (aim, intercept) = intercept(uav, track, s.step_s);
-            fill_path(&mut self.path, uav, aim, intercept, track, s.step_s);
-            let (score, p_detect) = score_path(
-                &self.path,
-                &self.snapshots,
-                weights,
-                total,
-                uav,
-                s.step_s,
-                &mut self.survival,
-            );
+            fill_path(&mut self.scratch_path, uav, aim, intercept, track, s.step_s);
+            let (score, p_detect) = match base {
+                None => score_path(
+                    &self.scratch_path,
+                    &self.snapshots,
+                    weights,
+                    total,
+                    uav,
+                    s.step_s,
+                    &mut self.survival,
+                ),
+                Some(base) => {
+                    let (with, p) = score_joint(
+                        &self.scratch_path,
+                        &self.snapshots,
+                        &self.escape,
+                        weights,
+                        total,
+                        uav,
+                        s.step_s,
+                        (&mut self.survival, &mut self.team),
+                    );
+                    ((with - base).clamp(0.0, 1.0), p)
+                }
+            };
             let goal = track[steps - 1];
             let committed = self
                 .previous_goal
@@ -280,9 +372,13 @@ impl HorizonSearch {
             };
             if best.is_none_or(|(r, _, _)| ranked > r) {
                 best = Some((ranked, b, plan));
+                self.best_path.clone_from(&self.scratch_path);
             }
         }
-        let (_, _, plan) = best?;
+        let Some((_, _, plan)) = best else {
+            self.best_path.clear();
+            return None;
+        };
         self.previous_goal = Some(plan.goal);
         Some(plan)
     }
@@ -405,4 +501,113 @@ fn score_path(
         (score / total).clamp(0.0, 1.0),
         (detected / total).clamp(0.0, 1.0),
     )
+}
+
+/// `o_ik` of eq. J1 into `escape` (step-major, `n` particles per step): the probability
+/// that particle `i` at step `k` escapes every teammate's view.
+fn escapes(snapshots: &[DVec2], n: usize, teammates: &[TeammateView<'_>], escape: &mut Vec<f64>) {
+    escape.clear();
+    escape.resize(snapshots.len(), 1.0);
+    let steps = snapshots.len().checked_div(n).unwrap_or(0);
+    for view in teammates {
+        let Some(&last) = view.centres.last() else {
+            continue;
+        };
+        let r2 = view.fov_radius_m * view.fov_radius_m;
+        let miss = 1.0 - view.detection_probability.clamp(0.0, 1.0);
+        for k in 0..steps {
+            let c = view.centres.get(k).copied().unwrap_or(last);
+            let snap = &snapshots[k * n..(k + 1) * n];
+            for (&p, o) in snap.iter().zip(&mut escape[k * n..(k + 1) * n]) {
+                if (p - c).length_squared() <= r2 {
+                    *o *= miss;
+                }
+            }
+        }
+    }
+}
+
+/// The teammates' discounted score alone: `sum_k gamma^t_k sum_i w_i T_i,k-1 (1 - o_ik)`
+/// over the total weight (the subtrahend of eq. J2). `team` is scratch.
+fn team_score(
+    escape: &[f64],
+    weights: &[f64],
+    total: f64,
+    step_s: f64,
+    team: &mut Vec<f64>,
+) -> f64 {
+    let n = weights.len();
+    team.clear();
+    team.resize(n, 1.0);
+    let per_step = DISCOUNT_PER_S.powf(step_s);
+    let (mut score, mut discount) = (0.0, 1.0);
+    for o in escape.chunks_exact(n.max(1)) {
+        discount *= per_step;
+        let mut found = 0.0;
+        for ((&w, &o), t) in weights.iter().zip(o).zip(team.iter_mut()) {
+            if w > 0.0 {
+                found += w * *t * (1.0 - o);
+                *t *= o;
+            }
+        }
+        score += discount * found;
+    }
+    score / total
+}
+
+/// The team's discounted score with the UAV's `path` added (the minuend of eq. J2) and the
+/// UAV's own probability of at least one detection. `scratch` holds `s_i` and `T_i`.
+#[allow(clippy::too_many_arguments)]
+fn score_joint(
+    path: &[DVec2],
+    snapshots: &[DVec2],
+    escape: &[f64],
+    weights: &[f64],
+    total: f64,
+    uav: &SearchUav,
+    step_s: f64,
+    scratch: (&mut Vec<f64>, &mut Vec<f64>),
+) -> (f64, f64) {
+    let n = weights.len();
+    let (survival, team) = scratch;
+    survival.clear();
+    survival.resize(n, 1.0);
+    team.clear();
+    team.resize(n, 1.0);
+    let r2 = uav.fov_radius_m * uav.fov_radius_m;
+    let miss = 1.0 - uav.detection_probability.clamp(0.0, 1.0);
+    let per_step = DISCOUNT_PER_S.powf(step_s);
+    let (mut score, mut discount) = (0.0, 1.0);
+    for (k, &u) in path.iter().enumerate() {
+        discount *= per_step;
+        let snap = &snapshots[k * n..(k + 1) * n];
+        let o = &escape[k * n..(k + 1) * n];
+        let mut found = 0.0;
+        for ((((&p, &w), &o), s), t) in snap
+            .iter()
+            .zip(weights)
+            .zip(o)
+            .zip(survival.iter_mut())
+            .zip(team.iter_mut())
+        {
+            if w > 0.0 {
+                let m = if (p - u).length_squared() <= r2 {
+                    miss
+                } else {
+                    1.0
+                };
+                found += w * *t * *s * (1.0 - o * m);
+                *s *= m;
+                *t *= o;
+            }
+        }
+        score += discount * found;
+    }
+    let detected: f64 = weights
+        .iter()
+        .zip(survival.iter())
+        .filter(|(w, _)| **w > 0.0)
+        .map(|(w, s)| w * (1.0 - s))
+        .sum();
+    (score / total, (detected / total).clamp(0.0, 1.0))
 }

@@ -48,6 +48,7 @@ pub(crate) struct TeamFile {
     pub phase_offsets_deg: Option<Vec<f64>>,
     pub coordination: Option<String>,
     pub neighbours: Option<String>,
+    pub destinations: Option<String>,
     pub min_separation_m: Option<f64>,
     pub phase_gain_1_s: Option<f64>,
     pub dcf_gain_m_rad: Option<f64>,

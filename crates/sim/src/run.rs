@@ -47,6 +47,7 @@ use crate::scenario::{Flag, LawKind, Scenario, UavConfig};
 use crate::summary::{Summary, UavSummary};
 use crate::team::link::Look;
 use crate::team::phase::{Shape, Situation, phase_rad, phase_rate_rad_s};
+use crate::team::plans::SharedPlan;
 use crate::team::{Own, TeamRun};
 use crate::tracking::{Steer, Tracker};
 use crate::trajectory::{TeamSample, TrackSample, Trajectory, UavSample};
@@ -73,6 +74,8 @@ struct UavRun<'a> {
     now: Decision,
     /// The last sample recorded (a lost team member keeps reporting it).
     last: Option<UavSample>,
+    /// With joint destinations: the views it planned at its last planning cycle.
+    plan: Option<SharedPlan>,
 }
 
 /// What a UAV decided at the current sample, from sensing to its command.
@@ -210,6 +213,7 @@ pub(crate) fn run_loop(
                 .map(|c| ConditionsRun::new(c, sim.seed, i, initial.pos)),
             now: Decision::default(),
             last: None,
+            plan: None,
         });
     }
     let mut team = scenario.team.as_ref().map(|t| {
@@ -228,10 +232,18 @@ pub(crate) fn run_loop(
         let truth = target.state();
         let record = k % every == 0 || k == sim.steps;
         let plan_now = k % sim.planning_every_steps.max(1) == 0;
-        // Sensing and steering.
-        for u in uavs.iter_mut() {
+        // Sensing and steering (with joint destinations, planning after the teammates
+        // before it, as their reports told).
+        for (i, u) in uavs.iter_mut().enumerate() {
             if flying(u.cfg, t_s) {
-                sense(u, scenario, k, t_s, plan_now, truth);
+                let ahead = u.tracker.as_ref().and_then(Tracker::look_ahead);
+                let views = match (team.as_mut(), ahead) {
+                    (Some(team), Some((steps, step_s))) if plan_now => {
+                        team.teammate_views(i, t_s, steps, step_s)
+                    }
+                    _ => Vec::new(),
+                };
+                sense(u, scenario, (k, t_s), plan_now, truth, &views);
             }
         }
         // The team's link and coordination.
@@ -245,6 +257,7 @@ pub(crate) fn run_loop(
                         u.state.speed_m_s * DVec2::from_angle(u.state.heading_rad) + wind_vel;
                     Own {
                         look: u.now.look,
+                        plan: u.plan,
                         phase_rad: phase_rad(rel_pos, sign),
                         phase_rate_rad_s: phase_rate_rad_s(rel_pos, ground - ref_vel, sign),
                         pos: u.state.pos,
@@ -416,15 +429,16 @@ fn frozen(u: &UavRun<'_>) -> UavSample {
     }
 }
 
-/// Sensing and steering of one UAV at sample `k`: the look, the predictor's update and
-/// plan, and where it steers (into `u.now`).
+/// Sensing and steering of one UAV at sample `k` (time `t_s`): the look, the predictor's
+/// update and plan (given the views its teammates before it plan), and where it steers
+/// (into `u.now`).
 fn sense(
     u: &mut UavRun<'_>,
     scenario: &Scenario,
-    k: u64,
-    t_s: f64,
+    (k, t_s): (u64, f64),
     plan_now: bool,
     truth: standoff_targets::TargetState,
+    teammates: &[standoff_predict::TeammateView<'_>],
 ) {
     let sim = &scenario.sim;
     let wind_vel = scenario.wind_vel;
@@ -451,7 +465,8 @@ fn sense(
                 },
             });
             if plan_now {
-                tracker.plan(&u.state, &u.cfg.limits, wind_vel, &mut u.rng);
+                tracker.plan(&u.state, &u.cfg.limits, wind_vel, teammates, &mut u.rng);
+                u.plan = tracker.shared_plan(t_s, u.state.pos);
             }
             let steer = tracker.steer(&u.state, &u.cfg.limits, wind_vel);
             let est = tracker.estimate();

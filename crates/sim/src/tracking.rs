@@ -33,11 +33,12 @@ use standoff_predict::search::ground_speed_along;
 use standoff_predict::{
     Destination, Estimate, HorizonSearch, Modes, Observation, ParticlePredictor, Planner,
     ReachLimits, ReachableModel, ReachableRegion, SearchSettings, SearchUav, SensorModel,
-    SteeringMode, steering_mode,
+    SteeringMode, TeammateView, steering_mode,
 };
 use standoff_targets::TargetState;
 
 use crate::scenario::{Prediction, Search, SimSettings};
+use crate::team::plans::SharedPlan;
 
 /// The UAV orbits the estimate only while the particle spread is at most this share of the
 /// field-of-view radius (a concentrated cloud); otherwise it flies to the destination.
@@ -225,16 +226,18 @@ impl Tracker {
     /// One planning cycle from the UAV's state: candidates over the region reachable in one
     /// cycle, scored against the particles predicted to the end of the cycle. Keeps the
     /// previous destination if the region cannot be built (it always can for validated
-    /// limits).
+    /// limits). With the horizon search, `teammates` are the views its teammates chose
+    /// before it (joint destinations; empty otherwise).
     pub(crate) fn plan(
         &mut self,
         uav: &UavState,
         limits: &UavLimits,
         wind_vel: DVec2,
+        teammates: &[TeammateView<'_>],
         rng: &mut Pcg64,
     ) {
         if self.search == Search::Horizon {
-            self.plan_horizon(uav, limits, wind_vel, rng);
+            self.plan_horizon(uav, limits, wind_vel, teammates, rng);
             return;
         }
         let reach = ReachLimits {
@@ -276,12 +279,14 @@ impl Tracker {
 
     /// The horizon search's planning cycle: while a mode is tracked, the destination is that
     /// mode (and the search's commitment is dropped: it starts afresh when the target is
-    /// lost again); else the intercept point of [`HorizonSearch::plan`].
+    /// lost again); else the intercept point of [`HorizonSearch::plan_joint`] given the
+    /// teammates' views.
     fn plan_horizon(
         &mut self,
         uav: &UavState,
         limits: &UavLimits,
         wind_vel: DVec2,
+        teammates: &[TeammateView<'_>],
         rng: &mut Pcg64,
     ) {
         if let Some(m) = self.tracked_mode() {
@@ -298,8 +303,32 @@ impl Tracker {
             fov_radius_m: self.sensor.fov_radius_m,
             detection_probability: self.sensor.detection_probability,
         };
-        if let Some(plan) = self.horizon.plan(&self.pf, &searcher, rng) {
+        if let Some(plan) = self.horizon.plan_joint(&self.pf, &searcher, teammates, rng) {
             self.destination = Some(horizon_destination(plan.aim, plan.score, uav.pos));
+        }
+    }
+
+    /// With the horizon search: its look-ahead (steps, step in s).
+    pub(crate) fn look_ahead(&self) -> Option<(usize, f64)> {
+        (self.search == Search::Horizon)
+            .then(|| (self.horizon.steps(), self.horizon.settings().step_s))
+    }
+
+    /// With the horizon search: the views this UAV plans after the planning cycle at `t_s`
+    /// from `pos`, for its teammates (`crate::team::plans`): the tracked mode, else the
+    /// chosen pursuit's path; `None` when the search found no plan.
+    pub(crate) fn shared_plan(&self, t_s: f64, pos: DVec2) -> Option<SharedPlan> {
+        let (steps, step_s) = self.look_ahead()?;
+        let sensor = (self.sensor.fov_radius_m, self.sensor.detection_probability);
+        match self.tracked_mode() {
+            Some(m) => Some(SharedPlan::tracking(
+                t_s,
+                m.pos,
+                m.vel,
+                steps as f64 * step_s,
+                sensor,
+            )),
+            None => SharedPlan::pursuit(t_s, pos, self.horizon.path(), step_s, sensor),
         }
     }
 

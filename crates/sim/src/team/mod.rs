@@ -15,6 +15,7 @@
 pub(crate) mod link;
 pub(crate) mod metrics;
 pub(crate) mod phase;
+pub(crate) mod plans;
 pub(crate) mod separation;
 pub(crate) mod settings;
 
@@ -29,8 +30,9 @@ use crate::scenario::UavConfig;
 use link::{Link, Report, ahead_of, behind_of};
 use metrics::{TeamLoss, TeamMetricsAcc, TeamSummary};
 use phase::{GapErrors, Shape, Situation};
+use plans::{PlanBoard, SharedPlan};
 use separation::{Member, Motion};
-pub use settings::{Coordination, LinkSettings, Neighbours, Spacing, TeamSettings};
+pub use settings::{Coordination, Destinations, LinkSettings, Neighbours, Spacing, TeamSettings};
 
 /// The random stream of the link (`Pcg64::new(seed, LINK_STREAM)`): apart from the
 /// target's and every UAV's (`2 i + 1`).
@@ -47,6 +49,8 @@ pub(crate) struct Own {
     pub pos: DVec2,
     /// With `[predictor]`: its look at this sample.
     pub look: Option<link::Look>,
+    /// With joint destinations: its planned views.
+    pub plan: Option<SharedPlan>,
 }
 
 /// A team during a run.
@@ -60,6 +64,8 @@ pub(crate) struct TeamRun {
     offsets_rad: Option<Vec<f64>>,
     /// When each member stops flying (s).
     lost_at_s: Vec<Option<f64>>,
+    /// With joint destinations: the plans the members sent.
+    plans: Option<PlanBoard>,
     /// Scratch: the reports of this sample, the members for the give-way rule, the
     /// predicted motions, the true gap errors.
     reports: Vec<Option<Report>>,
@@ -93,6 +99,10 @@ impl TeamRun {
             acc: TeamMetricsAcc::new(0.0),
             offsets_rad,
             lost_at_s: uavs.iter().map(|u| u.lost_at_s).collect(),
+            plans: (settings.destinations == Destinations::Joint).then(|| {
+                let l = settings.link;
+                PlanBoard::new(n, l.latency_s + l.timeout_s + l.message_period_s + 1.0)
+            }),
             reports: vec![None; n],
             members: Vec::with_capacity(n),
             motions: Vec::with_capacity(n),
@@ -117,7 +127,10 @@ impl TeamRun {
     /// The link's exchange at `t_s`: `own[i]` is member `i`'s measurement (`None` once it no
     /// longer flies).
     pub fn exchange(&mut self, t_s: f64, own: impl Iterator<Item = Option<Own>>) {
-        for (slot, o) in self.reports.iter_mut().zip(own) {
+        for (i, (slot, o)) in self.reports.iter_mut().zip(own).enumerate() {
+            if let (Some(board), Some(o)) = (self.plans.as_mut(), o.as_ref()) {
+                board.record(i, t_s, o.plan);
+            }
             *slot = o.map(|o| Report {
                 t_s,
                 phase_rad: o.phase_rad,
@@ -133,6 +146,28 @@ impl TeamRun {
     /// The teammates' looks delivered at the last exchange: (receiver, look).
     pub fn take_looks(&self) -> impl Iterator<Item = (usize, link::Look)> + '_ {
         self.link.looks().iter().copied()
+    }
+
+    /// With joint destinations: the views that the members before `i` plan, as the newest
+    /// of their reports that reached `i` told, at `i`'s look-ahead times
+    /// `t_s + (k + 1) step_s`, `k < steps` (eq. J1); empty otherwise.
+    pub fn teammate_views(
+        &mut self,
+        i: usize,
+        t_s: f64,
+        steps: usize,
+        step_s: f64,
+    ) -> Vec<standoff_predict::TeammateView<'_>> {
+        let link = &self.link;
+        match self.plans.as_mut() {
+            Some(board) => board.views(
+                (0..i).filter_map(|j| link.report(i, j).map(|r| (j, r.t_s))),
+                t_s,
+                steps,
+                step_s,
+            ),
+            None => Vec::new(),
+        }
     }
 
     /// The wanted gap from member `behind` forward to member `ahead` (rad), with `lost`

@@ -67,6 +67,32 @@ impl Keyed for Neighbours {
     }
 }
 
+/// Where the members search with `[predictor]` (key `team.destinations`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Destinations {
+    /// Chosen for the team (eq. J1-J2): in the scenario's order, each member searching
+    /// scores its pursuits by the particle weight that the views of the members before it
+    /// (as their last reports over the link told) leave uncovered. Key `joint`, the default
+    /// with the horizon search.
+    Joint,
+    /// Each member chooses its own, as without `[team]`. Key `own`, the default with the
+    /// one-cycle search or without `[predictor]`.
+    Own,
+}
+
+impl Keyed for Destinations {
+    const WHAT: &'static str = "destinations";
+    const ALL: &'static [Self] = &[Self::Joint, Self::Own];
+
+    fn key(self) -> &'static str {
+        match self {
+            Self::Joint => "joint",
+            Self::Own => "own",
+        }
+    }
+}
+
 /// The team's communication link: every member broadcasts its state each message period;
 /// each copy to a listener is lost with `loss_probability` (seeded) and arrives
 /// `latency_s` later.
@@ -94,6 +120,8 @@ pub struct TeamSettings {
     pub coordination: Coordination,
     /// Whom each UAV listens to.
     pub neighbours: Neighbours,
+    /// With `[predictor]`: where the members search.
+    pub destinations: Destinations,
     /// No two UAVs closer than this (m): the give-way rule keeps it (`docs/scenario-format.md`).
     pub min_separation_m: f64,
     /// Gain `k` of the phase law (1/s, eq. T2).

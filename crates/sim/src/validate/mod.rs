@@ -384,7 +384,16 @@ impl Checker<'_> {
                 Some(None)
             }
             Some(t) => self
-                .team(t, &root.key("team"), uavs.as_deref(), sim.as_ref(), with.0)
+                .team(
+                    t,
+                    &root.key("team"),
+                    uavs.as_deref(),
+                    sim.as_ref(),
+                    with.0,
+                    predictor
+                        .as_ref()
+                        .map(|p| p.as_ref().map(|p| p.settings.search)),
+                )
                 .map(Some),
         };
         Some(Scenario {

@@ -3,8 +3,8 @@
 use super::{Checker, Rule, show};
 use crate::file::TeamFile;
 use crate::locate::KeyPath;
-use crate::scenario::{SimSettings, UavConfig};
-use crate::team::{Coordination, LinkSettings, Neighbours, Spacing, TeamSettings};
+use crate::scenario::{Search, SimSettings, UavConfig};
+use crate::team::{Coordination, Destinations, LinkSettings, Neighbours, Spacing, TeamSettings};
 
 /// Defaults of the link (s): Paparazzi's DCF sends every 0.2 s (here: once per sample when
 /// `sim.dt_s` is longer); the timeout is 10 s.
@@ -12,7 +12,9 @@ const DEFAULT_MESSAGE_PERIOD_S: f64 = 0.2;
 const DEFAULT_TIMEOUT_S: f64 = 10.0;
 
 impl Checker<'_> {
-    /// `[team]` for the validated `uavs` (`None` where they did not validate).
+    /// `[team]` for the validated `uavs` (`None` where they did not validate); `search` is
+    /// the validated `[predictor]`'s search (`Some(None)` without `[predictor]`, `None` where
+    /// it did not validate).
     pub(super) fn team(
         &mut self,
         t: TeamFile,
@@ -20,6 +22,7 @@ impl Checker<'_> {
         uavs: Option<&[UavConfig]>,
         sim: Option<&SimSettings>,
         with_obstacles: bool,
+        search: Option<Option<Search>>,
     ) -> Option<TeamSettings> {
         let mut ok = true;
         if with_obstacles {
@@ -40,6 +43,7 @@ impl Checker<'_> {
             &p.key("neighbours"),
             Neighbours::Ring,
         );
+        let destinations = self.destinations(t.destinations.as_deref(), p, search);
         let min_sep = self.num_or(
             t.min_separation_m,
             &p.key("min_separation_m"),
@@ -101,6 +105,7 @@ impl Checker<'_> {
             spacing: spacing?,
             coordination: coordination?,
             neighbours: neighbours?,
+            destinations: destinations?,
             min_separation_m: min_sep?,
             phase_gain_1_s: phase_gain?,
             dcf_gain_m_rad: dcf_gain?,
@@ -112,6 +117,32 @@ impl Checker<'_> {
             },
         };
         ok.then_some(out)
+    }
+
+    /// `destinations`: `joint` needs the horizon search (the default where it runs), `own`
+    /// applies anywhere (the default elsewhere).
+    fn destinations(
+        &mut self,
+        key: Option<&str>,
+        p: &KeyPath,
+        search: Option<Option<Search>>,
+    ) -> Option<Destinations> {
+        let path = p.key("destinations");
+        let horizon = search.map(|s| s == Some(Search::Horizon));
+        let default = match horizon {
+            Some(true) => Destinations::Joint,
+            _ => Destinations::Own,
+        };
+        let d = self.keyed_or(key, &path, default)?;
+        if d == Destinations::Joint && horizon == Some(false) {
+            self.problem(
+                &path,
+                "\"joint\" needs [predictor] with search = \"horizon\" (the members share \
+                 their planned pursuits); use \"own\" or change the search",
+            );
+            return None;
+        }
+        Some(d)
     }
 
     /// `phase_offsets_deg`: one per UAV, the first 0, increasing, below 360.

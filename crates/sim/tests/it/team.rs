@@ -339,15 +339,21 @@ fn any_view_fraction(r: &RunResult) -> f64 {
 }
 
 #[test]
-fn on_the_kouvola_road_target_shared_looks_see_more_than_three_alone_and_one() {
+fn on_the_kouvola_road_target_joint_destinations_see_more_than_three_alone_and_one() {
     let path = scenario_path("team3-kouvola-pd07-wind5");
     let text = std::fs::read_to_string(&path).unwrap();
+    assert!(
+        text.contains("destinations = \"joint\""),
+        "the shipped team plans jointly"
+    );
+    let own = text.replace("destinations = \"joint\"", "destinations = \"own\"");
     let team_table = &text[text.find("[team]").unwrap()..text.find("[[uavs]]").unwrap()];
     let alone = text.replace(team_table, "");
     let second = alone.match_indices("[[uavs]]").nth(1).unwrap().0;
     let one = alone[..second].to_owned();
     let variants = [
-        ("team, shared looks", &text),
+        ("team, shared looks, joint destinations", &text),
+        ("team, shared looks, own destinations", &own),
         ("three alone", &alone),
         ("one UAV", &one),
     ];
@@ -380,6 +386,7 @@ fn on_the_kouvola_road_target_shared_looks_see_more_than_three_alone_and_one() {
             est / n
         );
     }
-    assert!(means[0] > means[1] && means[0] > means[2], "{table}");
+    // The bar (issue 17): joint destinations see more than three alone and than one UAV.
+    assert!(means[0] > means[2] && means[0] > means[3], "{table}");
     check_block("team-kouvola", &table);
 }
