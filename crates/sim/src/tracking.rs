@@ -25,6 +25,13 @@
 //! soonest in the wind). With no tracked mode, each planning cycle runs
 //! standoff-predict's `HorizonSearch` and the UAV flies straight to the chosen branch's
 //! intercept point at its maximum airspeed.
+//!
+//! **Joint destinations** (`[team] destinations = "joint"`, eq. J1-J2). The members plan in
+//! the scenario's order, each given the views the members before it plan (as their newest
+//! reports over the link told: `crate::team::plans`): its search scores the branches by the
+//! weight those views leave uncovered, and a member whose tracked mode an earlier
+//! member's view already covers leaves the mode to it and searches too (it is *released*
+//! until the next planning cycle).
 
 use glam::DVec2;
 use rand_pcg::Pcg64;
@@ -84,6 +91,9 @@ pub(crate) struct Tracker {
     modes: Modes,
     /// The mode tracked after the last look, if any ([`Search::Horizon`] only).
     tracked: Option<standoff_predict::Mode>,
+    /// With joint destinations: the tracked mode is left to a teammate that covers it, and
+    /// the UAV searches the weight the team leaves uncovered.
+    released: bool,
 }
 
 /// The heaviest mode is tracked (orbited in view, chased out of view) while it holds at
@@ -132,6 +142,7 @@ impl Tracker {
             }),
             modes: Modes::new(),
             tracked: None,
+            released: false,
         }
     }
 
@@ -280,7 +291,10 @@ impl Tracker {
     /// The horizon search's planning cycle: while a mode is tracked, the destination is that
     /// mode (and the search's commitment is dropped: it starts afresh when the target is
     /// lost again); else the intercept point of [`HorizonSearch::plan_joint`] given the
-    /// teammates' views.
+    /// teammates' views. With teammates (joint destinations), a tracked mode that the view
+    /// of a teammate before this UAV covers one look-ahead step from now (the mode moved at
+    /// its velocity) is left to it: the UAV is released and searches the weight the team
+    /// leaves uncovered (eq. J2) until the next planning cycle.
     fn plan_horizon(
         &mut self,
         uav: &UavState,
@@ -289,11 +303,6 @@ impl Tracker {
         teammates: &[TeammateView<'_>],
         rng: &mut Pcg64,
     ) {
-        if let Some(m) = self.tracked_mode() {
-            self.horizon.reset();
-            self.destination = Some(horizon_destination(m.pos, m.weight, uav.pos));
-            return;
-        }
         let searcher = SearchUav {
             pos: uav.pos,
             heading_rad: uav.heading_rad,
@@ -303,6 +312,27 @@ impl Tracker {
             fov_radius_m: self.sensor.fov_radius_m,
             detection_probability: self.sensor.detection_probability,
         };
+        if let Some(m) = self.tracked_mode() {
+            let step_s = self.horizon.settings().step_s;
+            let soon = m.pos + m.vel * step_s;
+            let covered = teammates.iter().any(|v| {
+                v.centres
+                    .first()
+                    .is_some_and(|&c| (c - soon).length() <= v.fov_radius_m)
+            });
+            if covered
+                && let Some(plan) = self.horizon.plan_joint(&self.pf, &searcher, teammates, rng)
+            {
+                self.released = true;
+                self.destination = Some(horizon_destination(plan.aim, plan.score, uav.pos));
+                return;
+            }
+            self.released = false;
+            self.horizon.reset();
+            self.destination = Some(horizon_destination(m.pos, m.weight, uav.pos));
+            return;
+        }
+        self.released = false;
         if let Some(plan) = self.horizon.plan_joint(&self.pf, &searcher, teammates, rng) {
             self.destination = Some(horizon_destination(plan.aim, plan.score, uav.pos));
         }
@@ -320,7 +350,7 @@ impl Tracker {
     pub(crate) fn shared_plan(&self, t_s: f64, pos: DVec2) -> Option<SharedPlan> {
         let (steps, step_s) = self.look_ahead()?;
         let sensor = (self.sensor.fov_radius_m, self.sensor.detection_probability);
-        match self.tracked_mode() {
+        match self.tracked_mode().filter(|_| !self.released) {
             Some(m) => Some(SharedPlan::tracking(
                 t_s,
                 m.pos,
@@ -338,7 +368,7 @@ impl Tracker {
             return self.steer_one_cycle(uav.pos);
         }
         let fov = self.sensor.fov_radius_m;
-        match self.tracked_mode() {
+        match self.tracked_mode().filter(|_| !self.released) {
             Some(m) if (m.pos - uav.pos).length() <= fov => Steer::Orbit {
                 pos: m.pos,
                 vel: m.vel,
