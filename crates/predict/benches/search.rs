@@ -10,6 +10,11 @@
 //! 1 s, a missed look, resampling if needed, the estimate (and the modes for the horizon
 //! search).
 //!
+//! `*_joint_team3` is the joint choice of a team of three (eq. J1-J2, issue 22's bar: at
+//! most 1.5x the single-UAV plan per UAV): the three members' plans in order, each given
+//! the paths the members before it chose; `*_joint2` is the last member's plan alone (two
+//! teammates' views, the dearest).
+//!
 //! Run: `cargo bench -p standoff-predict --bench search`
 
 // criterion_group!/criterion_main! generate undocumented items.
@@ -26,6 +31,7 @@ use rand_pcg::Pcg64;
 use standoff_predict::{
     HorizonSearch, Modes, Observation, ParticlePredictor, Planner, PredictorConfig, ReachLimits,
     ReachableModel, ReachableRegion, SearchSettings, SearchUav, SensorModel, TargetPrior,
+    TeammateView,
 };
 use standoff_targets::RoadMotion;
 
@@ -110,6 +116,52 @@ fn bench(crit: &mut Criterion) {
                 BatchSize::SmallInput,
             )
         });
+        // A team of three 150 m apart around the cloud, planning in order.
+        let team = [
+            uav,
+            SearchUav {
+                pos: DVec2::new(450.0, 150.0),
+                heading_rad: 2.0,
+                ..uav
+            },
+            SearchUav {
+                pos: DVec2::new(300.0, 450.0),
+                heading_rad: -1.5,
+                ..uav
+            },
+        ];
+        let mut searches = [search.clone(), search.clone(), search.clone()];
+        let mut paths: [Vec<DVec2>; 3] = Default::default();
+        {
+            let mut r = rng.clone();
+            for (m, s) in searches.iter_mut().enumerate() {
+                let views: Vec<TeammateView<'_>> = paths[..m].iter().map(|p| view(p)).collect();
+                s.plan_joint(&pf, &team[m], &views, &mut r);
+                paths[m] = s.path().to_vec();
+            }
+        }
+        group.bench_function(format!("n{n}_m{m}/horizon_joint_team3"), |b| {
+            b.iter_batched_ref(
+                || rng.clone(),
+                |rng| {
+                    for (k, s) in searches.iter_mut().enumerate() {
+                        let views: Vec<TeammateView<'_>> =
+                            paths[..k].iter().map(|p| view(p)).collect();
+                        black_box(s.plan_joint(&pf, &team[k], &views, rng));
+                    }
+                },
+                BatchSize::SmallInput,
+            )
+        });
+        let two = [view(&paths[0]), view(&paths[1])];
+        let mut last = searches[2].clone();
+        group.bench_function(format!("n{n}_m{m}/horizon_joint2"), |b| {
+            b.iter_batched_ref(
+                || rng.clone(),
+                |rng| black_box(last.plan_joint(&pf, &team[2], &two, rng)),
+                BatchSize::SmallInput,
+            )
+        });
         // The whole cycle as standoff-sim's tracker runs it: predict by 1 s, a miss, resample
         // if needed, the estimate (and, for the horizon search, the modes), then the plan.
         let look = |pf: &mut ParticlePredictor, rng: &mut Pcg64| {
@@ -145,6 +197,15 @@ fn bench(crit: &mut Criterion) {
         });
     }
     group.finish();
+}
+
+/// A teammate's view along `centres` with a sure 50 m sensor.
+fn view(centres: &[DVec2]) -> TeammateView<'_> {
+    TeammateView {
+        centres,
+        fov_radius_m: 50.0,
+        detection_probability: 1.0,
+    }
 }
 
 criterion_group!(benches, bench);

@@ -93,6 +93,24 @@ fn bad_team_input_names_the_key() {
             ),
             "uavs[1].direction: every UAV of a team must orbit in the same direction",
         ),
+        (
+            two("destinations = \"joint\"", "130.0, 0.0"),
+            "team.destinations: \"joint\" needs [predictor] with search = \"horizon\"",
+        ),
+        (
+            two("destinations = \"joint\"", "130.0, 0.0").replace(
+                "[team]",
+                "[predictor]\nsearch = \"one-cycle\"\naccel_noise_m_s_per_sqrt_s = 0.1\n\
+                 speed_max_m_s = 5.0\n[team]",
+            ),
+            "team.destinations: \"joint\" needs [predictor] with search = \"horizon\" \
+             (the members share their planned pursuits); use \"own\" or change the search \
+             (line 12)",
+        ),
+        (
+            two("destinations = \"everyone\"", "130.0, 0.0"),
+            "team.destinations: unknown destinations \"everyone\", expected \"joint\" or \"own\"",
+        ),
     ];
     for (text, want) in cases {
         let got = errors(&text).join("\n");
