@@ -23,7 +23,7 @@
 //! | [`SegmentCoverageIndex`] | the same count for particles on road edges: per-edge arc-length bins with prefix sums, cost per query independent of the particles inside | eq. 18-19 |
 //! | [`choose_destination`], [`Planner`] | best candidate by eq. 19, ties by eq. 20; one planning cycle with reusable buffers, choosing the index ([`ScoringIndex`]) | eq. 18-20 |
 //! | [`Modes`], [`Mode`] | the modes of a cloud (one per road branch), heaviest first, each with a point where the target can be | |
-//! | [`HorizonSearch`] | search that commits: pursuits of the cloud's branches compared over several planning cycles, with negative information along the path | beyond eq. 17-20 |
+//! | [`HorizonSearch`], [`TeammateView`] | search that commits: pursuits of the cloud's branches compared over several planning cycles, with negative information along the path; for a team, [`HorizonSearch::plan_joint`] scores them by the weight the teammates' views leave uncovered | beyond eq. 17-20; J1-J2 |
 //! | [`steering_mode`] | orbit (estimate in view) or fly to the destination ([steering](destination)) | 1, 3 |
 //!
 //! # Example: one planning cycle with road particles
