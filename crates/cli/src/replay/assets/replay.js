@@ -217,8 +217,11 @@
   window.addEventListener('resize', () => draw());
 
   // In the browser test (`#autotest=...`, headless with virtual time, where animation frames
-  // do not fire) the player ticks on a 16 ms timer instead; everything else is the same.
-  const schedule = autotest ? (f) => setTimeout(() => f(performance.now()), 16) : (f) => requestAnimationFrame(f);
+  // do not fire) the player ticks on a 16 ms timer instead, and its clock advances exactly
+  // 16 ms per tick (a loaded machine must not make it skip samples); everything else is the
+  // same.
+  let autoClock = 0;
+  const schedule = autotest ? (f) => setTimeout(() => f((autoClock += 16)), 16) : (f) => requestAnimationFrame(f);
   function tick(now) {
     if (!playing) return;
     if (lastFrame !== null) simTime += ((now - lastFrame) / 1000) * speed;
