@@ -1,7 +1,8 @@
 //! Teams (`[team]`, issue 17): bad input, the phase law against DCF and no coordination on
 //! the shipped team scenarios (table `team` of docs/results.md, rewritten with
-//! `STANDOFF_UPDATE_RESULTS=1`), the lossy link, a lost member, reproducibility, and a
-//! property test over random bunched starts.
+//! `STANDOFF_UPDATE_RESULTS=1`), the lossy link, a lost member, reproducibility, a
+//! property test over random bunched starts, and the Kouvola road target with shared looks
+//! and joint destinations (table `team-kouvola`).
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -407,4 +408,24 @@ fn on_the_kouvola_road_target_joint_destinations_see_more_than_three_alone_and_o
     // The bar (issue 17): joint destinations see more than three alone and than one UAV.
     assert!(means[0] > means[2] && means[0] > means[3], "{table}");
     check_block("team-kouvola", &table);
+}
+
+/// Joint destinations use only what the link delivered: with every copy lost no member
+/// hears of another's plan (nor look), and the run is the one with own destinations, byte
+/// for byte; with the link working they differ.
+#[test]
+fn joint_destinations_use_only_the_plans_that_reached_a_member() {
+    let path = scenario_path("team3-kouvola-pd07-wind5");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let run = |t: &str| {
+        let r = standoff_sim::run(&standoff_sim::parse_scenario(t, &path).unwrap());
+        (
+            standoff_sim::summary_json(&r),
+            standoff_sim::trajectory_csv(&r),
+        )
+    };
+    let own = |t: &str| t.replace("destinations = \"joint\"", "destinations = \"own\"");
+    let deaf = text.replace("latency_s = 1.0", "latency_s = 1.0\nloss_probability = 1.0");
+    assert!(run(&deaf) == run(&own(&deaf)), "with no copy delivered");
+    assert!(run(&text) != run(&own(&text)), "with the link");
 }
