@@ -6,7 +6,7 @@
 //! `plus/<case>` is one `tlvfg-plus` command averaged over the 150 states of its steady
 //! pattern ([`plus_inputs`]): the fig13 5 m/s target with the receding-horizon plan (P15)
 //! and with the (P14) start alone, and a hold in 13 m/s wind; `*_with_scratch` the same
-//! through `TlvfgPlus::command_with` (the horizon's working memory reused);
+//! through `TangentLyapunovPlus::command_with` (the horizon's working memory reused);
 //! `*_guarded` with the cruise speed told, as the sim does (P16).
 
 // criterion_group!/criterion_main! generate undocumented items.
@@ -17,7 +17,9 @@ use std::hint::black_box;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec2;
 use standoff_benches::{LAWS, fixed_guidance_input, guidance_inputs, law, plus_inputs};
-use standoff_guidance::{GuidanceLaw, HorizonScratch, InfeasibleOrbit, OrbitDirection, TlvfgPlus};
+use standoff_guidance::{
+    GuidanceLaw, HorizonScratch, InfeasibleOrbit, OrbitDirection, TangentLyapunovPlus,
+};
 
 fn bench_guidance(c: &mut Criterion) {
     let inputs = guidance_inputs(1024);
@@ -66,7 +68,7 @@ fn bench_guidance(c: &mut Criterion) {
             (i, *x)
         })
         .collect();
-    let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    let plus = TangentLyapunovPlus::new(30.0, OrbitDirection::Ccw);
     let p14 = plus.with_infeasible_orbit(InfeasibleOrbit::TurnLimited);
     // (P16): told the cruise speed, as the sim tells it, the law also flies T+LVFG at 10
     // airspeeds over the horizon against its own command.

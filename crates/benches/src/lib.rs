@@ -28,8 +28,8 @@
 
 use glam::DVec2;
 use standoff_guidance::{
-    GuidanceInput, GuidanceLaw, GuidanceMode, Lvfg, OrbitDirection, TPlusLvfg, TlvfgPlus, Tvfg,
-    UavLimits, UavState,
+    GuidanceInput, GuidanceLaw, GuidanceMode, Lvfg, OrbitDirection, TangentLyapunov,
+    TangentLyapunovPlus, Tvfg, UavLimits, UavState,
 };
 
 /// The Rust loop that `standoff.guidance.command` (the Python package, `crates/python`) is
@@ -40,8 +40,8 @@ use standoff_guidance::{
 pub mod vectorised {
     use glam::DVec2;
     use standoff_guidance::{
-        GuidanceCommand, GuidanceInput, GuidanceLaw, L1, Lvfg, Npfg, OrbitDirection, TPlusLvfg,
-        Tvfg, UavLimits, UavState,
+        GuidanceCommand, GuidanceInput, GuidanceLaw, L1, Lvfg, Npfg, OrbitDirection,
+        TangentLyapunov, Tvfg, UavLimits, UavState,
     };
 
     /// Number of states.
@@ -85,7 +85,7 @@ pub mod vectorised {
         Some(match key {
             "lvfg" => boxed(Box::new(Lvfg::new(r, dir))),
             "tvfg" => boxed(Box::new(Tvfg::new(r, dir))),
-            "tlvfg" => boxed(Box::new(TPlusLvfg::new(r, dir))),
+            "tlvfg" => boxed(Box::new(TangentLyapunov::new(r, dir))),
             "npfg" => boxed(Box::new(Npfg::new(r, dir, 14.0))),
             "l1" => {
                 let l1 = L1::new(r, dir);
@@ -137,7 +137,7 @@ pub fn law(key: &str) -> Box<dyn GuidanceLaw> {
     match key {
         "lvfg" => Box::new(Lvfg::new(RADIUS_M, OrbitDirection::Ccw)),
         "tvfg" => Box::new(Tvfg::new(RADIUS_M, OrbitDirection::Ccw)),
-        _ => Box::new(TPlusLvfg::new(RADIUS_M, OrbitDirection::Ccw)),
+        _ => Box::new(TangentLyapunov::new(RADIUS_M, OrbitDirection::Ccw)),
     }
 }
 
@@ -216,7 +216,7 @@ pub fn fixed_guidance_input() -> GuidanceInput {
 /// `target_vel` in `wind_vel`: the states of its steady pattern, for the `plus/*` benches.
 /// Each input is paired with the mode the law reported.
 pub fn plus_inputs(target_vel: DVec2, wind_vel: DVec2) -> Vec<(GuidanceInput, GuidanceMode)> {
-    let law = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    let law = TangentLyapunovPlus::new(30.0, OrbitDirection::Ccw);
     let limits = UavLimits {
         speed_min_m_s: 10.0,
         speed_max_m_s: 20.0,

@@ -28,7 +28,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use glam::DVec2;
 use standoff_guidance::{
     GuidanceCommand, GuidanceInput, GuidanceLaw, GuidanceMode, HorizonScratch, InfeasibleOrbit,
-    Lvfg, OrbitDirection, TPlusLvfg, TlvfgPlus, Tvfg, UavLimits, UavState,
+    Lvfg, OrbitDirection, TangentLyapunov, TangentLyapunovPlus, Tvfg, UavLimits, UavState,
 };
 
 /// Law kind: LVFG, the Lyapunov vector field (paper eq. 3-4).
@@ -160,9 +160,9 @@ pub struct StandoffCommand {
 enum Law {
     Lvfg(Lvfg),
     Tvfg(Tvfg),
-    Tlvfg(TPlusLvfg),
+    Tlvfg(TangentLyapunov),
     /// `tlvfg-plus` with the receding horizon's working memory (31 KB), made once here.
-    TlvfgPlus(TlvfgPlus, Box<HorizonScratch>),
+    TangentLyapunovPlus(TangentLyapunovPlus, Box<HorizonScratch>),
 }
 
 /// An opaque guidance law made by [`standoff_law_create`] and freed by
@@ -192,9 +192,9 @@ impl StandoffLaw {
         let law = match options.law {
             STANDOFF_LAW_LVFG => Law::Lvfg(Lvfg::new(r, direction)),
             STANDOFF_LAW_TVFG => Law::Tvfg(Tvfg::new(r, direction)),
-            STANDOFF_LAW_TLVFG => Law::Tlvfg(TPlusLvfg::new(r, direction)),
-            STANDOFF_LAW_TLVFG_PLUS => Law::TlvfgPlus(
-                TlvfgPlus::new(r, direction).with_infeasible_orbit(infeasible),
+            STANDOFF_LAW_TLVFG => Law::Tlvfg(TangentLyapunov::new(r, direction)),
+            STANDOFF_LAW_TLVFG_PLUS => Law::TangentLyapunovPlus(
+                TangentLyapunovPlus::new(r, direction).with_infeasible_orbit(infeasible),
                 Box::new(HorizonScratch::new()),
             ),
             _ => return Err(StandoffStatus::InvalidOptions),
@@ -208,7 +208,7 @@ impl StandoffLaw {
             Law::Lvfg(l) => l.command(input),
             Law::Tvfg(l) => l.command(input),
             Law::Tlvfg(l) => l.command(input),
-            Law::TlvfgPlus(l, scratch) => l.command_with(input, scratch),
+            Law::TangentLyapunovPlus(l, scratch) => l.command_with(input, scratch),
         }
     }
 }

@@ -6,8 +6,8 @@
 
 use glam::DVec2;
 use standoff_guidance::{
-    GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, TangentAim, UavLimits, UavState,
-    asb_bound_tlvfg, asb_lvfg,
+    GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TangentAim, TangentLyapunov, UavLimits,
+    UavState, asb_bound_tlvfg, asb_lvfg,
 };
 
 const SPEED_M_S: f64 = 14.0;
@@ -48,7 +48,7 @@ fn row(radius_m: f64, dt_s: f64) {
     let start = UavState::new(DVec2::new(250.0, -180.0), 0.4, SPEED_M_S);
     let lvfg = measured_bias(&Lvfg::new(radius_m, OrbitDirection::Ccw), dt_s, start);
     let predicted = asb_lvfg(radius_m, SPEED_M_S, dt_s);
-    let paper = TPlusLvfg::new(radius_m, OrbitDirection::Ccw);
+    let paper = TangentLyapunov::new(radius_m, OrbitDirection::Ccw);
     // The paper's T+LVFG settles into a two-cycle whose phase depends on the approach:
     // sample 16 approach phases over one step length.
     let step = SPEED_M_S * dt_s;

@@ -4,10 +4,10 @@
 //! velocity and the wind into a heading and airspeed command:
 //! ```
 //! use glam::DVec2;
-//! use standoff_guidance::{GuidanceInput, GuidanceLaw, OrbitDirection, TPlusLvfg};
+//! use standoff_guidance::{GuidanceInput, GuidanceLaw, OrbitDirection, TangentLyapunov};
 //! use standoff_guidance::{UavLimits, UavState};
 //!
-//! let law = TPlusLvfg::new(40.0, OrbitDirection::Ccw); // 40 m orbit, counter-clockwise
+//! let law = TangentLyapunov::new(40.0, OrbitDirection::Ccw); // 40 m orbit, counter-clockwise
 //! let limits = UavLimits::constant_speed(14.0, 30f64.to_radians()); // 14 m/s, 30 deg/s
 //! let mut uav = UavState::new(DVec2::new(300.0, 0.0), 0.0, 14.0); // ENU, m, rad, m/s
 //! let (target_vel, wind_vel, dt_s) = (DVec2::new(2.0, 0.0), DVec2::new(0.0, 3.0), 0.5);
@@ -38,7 +38,7 @@
 //! | Group | Items |
 //! |---|---|
 //! | The control loop | [`GuidanceLaw`], [`GuidanceInput`], [`GuidanceCommand`], [`GuidanceMode`], [`OrbitDirection`], [`UavState`], [`UavLimits`] |
-//! | The laws | [`Lvfg`], [`Tvfg`], [`TPlusLvfg`], [`TlvfgPlus`], [`Npfg`], [`L1`] |
+//! | The laws | [`Lvfg`], [`Tvfg`], [`TangentLyapunov`], [`TangentLyapunovPlus`], [`Npfg`], [`L1`] |
 //! | Their options | [`TangentAim`], [`InfeasibleOrbit`], [`HorizonScratch`], [`NpfgParams`], [`L1Params`] |
 //! | The wind triangle | [`solve_heading`], [`HeadingSolution`], [`follow_course`] |
 //! | Orbit analysis | [`asb_bound_tlvfg`], [`asb_lvfg`], [`orbit_feasible`], [`min_orbit_radius_m`], [`forward_orbit_radius_bound_m`] |
@@ -48,8 +48,20 @@
 //! add a mode, a field or a choice without breaking a `match` or a constructor call
 //! ([`GuidanceCommand::new`]). [`GuidanceInput`] and [`UavLimits`] stay plain records
 //! that a control loop fills each step. The receding-horizon solver, the orbit planner and
-//! the fallbacks of [`TlvfgPlus`] are private: flight code reaches them through the law.
+//! the fallbacks of [`TangentLyapunovPlus`] are private: flight code reaches them through the law.
 //! Scenario-file words and run summaries are the simulator's (`standoff-sim`).
+//!
+//! # Names
+//! [`TangentLyapunov`] is the paper's law, T+LVFG ("T+L vector field guidance": the
+//! tangent field outside the standoff circle, the Lyapunov field inside). `T+LVFG` is not
+//! a Rust name, and its spelling `TPlusLvfg` stood next to `TlvfgPlus` for the extension,
+//! two names a reader could not tell apart; the extension is now
+//! [`TangentLyapunovPlus`], the paper's law plus what it needs for fast targets and strong
+//! wind. The scenario-file words stay `tlvfg` and `tlvfg-plus` (the file format). [`Lvfg`]
+//! and [`Tvfg`] keep the names the paper gives its two fields (LVFG and TVFG, Lyapunov and
+//! tangent vector field guidance), [`Npfg`] and [`L1`] the autopilots' own. The extension's
+//! equations are numbered P1-P16 in the docs of [`TangentLyapunovPlus`]; those labels stay
+//! out of names and first lines, and `docs/equations.md` maps each to its code and tests.
 //!
 //! # Flight code: `no_std`, no allocation
 //! Without the default `std` feature the crate is `#![no_std]` and takes its maths from
@@ -57,10 +69,20 @@
 //! needs `std`. No law allocates on its command path (`tests/alloc.rs` flies each for
 //! 10^4 samples under a counting allocator). Stack per command (measured,
 //! `tests/it/stack.rs`): at most 2 KB for every law (the test's bound is 8 KB), with
-//! [`TlvfgPlus::command_with`]
+//! [`TangentLyapunovPlus::command_with`]
 //! taking the receding horizon's 31 KB working memory ([`HorizonScratch`]) from the
 //! caller (through [`GuidanceLaw::command`] it is on the stack). Frames, units and what an
 //! autopilot must convert: `docs/flight-integration.md`.
+//!
+//! # glam
+//! `DVec2` is in the API, so the crate's glam is its users': any 0.33.x (`version =
+//! "0.33"`). No older glam can be allowed: without its default features glam has `DVec2`
+//! only through its `f64` feature, which glam 0.33.0 introduced. Checked on 0.33.0 (the
+//! lowest) and 0.33.12 (the workspace's): the `no_std` build and the unit tests pass on
+//! both. The crate does not depend on parry2d-f64; the simulator does, and the
+//! workspace's lock picks the 0.33 release parry uses, so the workspace builds one glam.
+//! An autopilot on another glam converts at the boundary (`DVec2::new(x, y)`); the C ABI
+//! of `standoff-ffi` takes plain `double`s.
 //!
 //! # Catalogue
 //! | Item | What | Paper |
@@ -68,10 +90,10 @@
 //! | [`UavState`], [`UavLimits`], [`UavState::step`] | unicycle, turn-rate limit `min(w_max, V / r_min)`, heading-then-move step | eq. 2 |
 //! | [`Lvfg`] | Lyapunov vector field, unit-normalised | eq. 3 (CCW), eq. 4 (CW) |
 //! | [`Tvfg`] | fly at the tangent point of the orbit direction; keeps heading inside | eq. 5-7, Prop. 1 |
-//! | [`TPlusLvfg`] | TVFG outside the circle, LVFG inside and on it | section 2.3 |
+//! | [`TangentLyapunov`] | TVFG outside the circle, LVFG inside and on it | section 2.3 |
 //! | [`TangentAim`] | paper tangent aim, or the sample-aware chord-midpoint aim | Prop. 3(i) |
 //! | [`GuidanceLaw`], [`GuidanceMode`] | the common trait: `field`, `command`, `radius_m`; the mode each command reports | |
-//! | [`TlvfgPlus`], [`InfeasibleOrbit`], [`HorizonScratch`] | `tlvfg-plus`, not in the paper: speed schedule, orbit feasibility, a receding-horizon plan of the sampled range (or the smallest feasible circle) for an orbit the turn limit cannot hold, curvature feed-forward, station keeping, minimum drift, never worse than T+LVFG when told the cruise speed | its own equations, on [`TlvfgPlus`] |
+//! | [`TangentLyapunovPlus`], [`InfeasibleOrbit`], [`HorizonScratch`] | `tlvfg-plus`, not in the paper: speed schedule, orbit feasibility, a receding-horizon plan of the sampled range (or the smallest feasible circle) for an orbit the turn limit cannot hold, curvature feed-forward, station keeping, minimum drift, never worse than T+LVFG when told the cruise speed | its own equations, on [`TangentLyapunovPlus`] |
 //! | [`solve_heading`], [`follow_course`] | wind triangle in the target-relative frame, best effort when infeasible | eq. 9-10 |
 //! | [`asb_bound_tlvfg`], [`asb_lvfg`] | average steady-state bias (ASB) in closed form | Prop. 3(i), (ii) |
 //! | [`orbit_feasible`], [`min_orbit_radius_m`], [`forward_orbit_radius_bound_m`] | can the turn limit hold the orbit at all, without and with drift? | eq. 2 |
@@ -126,7 +148,7 @@
 //!
 //! let lvfg = mean_bias(&Lvfg::new(40.0, OrbitDirection::Ccw), 1.0);
 //! assert!((lvfg - asb_lvfg(40.0, 14.0, 1.0)).abs() < 1e-3 * lvfg); // 6.545 m
-//! let sampled = TPlusLvfg::new(40.0, OrbitDirection::Ccw).with_aim(TangentAim::ChordMidpoint);
+//! let sampled = TangentLyapunov::new(40.0, OrbitDirection::Ccw).with_aim(TangentAim::ChordMidpoint);
 //! let tplus = mean_bias(&sampled, 1.0);
 //! assert!((tplus - asb_bound_tlvfg(40.0, 14.0, 1.0)).abs() < 1e-3); // 0.608 m
 //! ```
@@ -144,11 +166,11 @@ mod wind;
 pub use baseline::l1::{L1, L1Params};
 pub use baseline::npfg::{Npfg, NpfgParams};
 pub use field::lvfg::Lvfg;
-pub use field::tplus::TPlusLvfg;
+pub use field::tplus::TangentLyapunov;
 pub use field::tvfg::{TangentAim, Tvfg};
 pub use field::{GuidanceCommand, GuidanceInput, GuidanceLaw, GuidanceMode, OrbitDirection};
 pub use plus::horizon::HorizonScratch;
-pub use plus::{InfeasibleOrbit, TlvfgPlus, forward_orbit_radius_bound_m};
+pub use plus::{InfeasibleOrbit, TangentLyapunovPlus, forward_orbit_radius_bound_m};
 pub use prop3::{asb_bound_tlvfg, asb_lvfg, min_orbit_radius_m, orbit_feasible};
 pub use uav::{UavLimits, UavState};
 pub use wind::{HeadingSolution, follow_course, solve_heading};

@@ -11,7 +11,7 @@
 use glam::DVec2;
 use standoff_guidance::{
     GuidanceInput, GuidanceLaw, GuidanceMode, HorizonScratch, InfeasibleOrbit, Lvfg,
-    OrbitDirection, TPlusLvfg, TangentAim, TlvfgPlus, Tvfg, UavLimits, UavState,
+    OrbitDirection, TangentAim, TangentLyapunov, TangentLyapunovPlus, Tvfg, UavLimits, UavState,
 };
 use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
 use std::alloc::System;
@@ -89,9 +89,9 @@ fn meant(name: &str, mode: GuidanceMode) -> bool {
 fn no_law_allocates_on_the_command_path() {
     let lvfg = Lvfg::new(30.0, OrbitDirection::Ccw);
     let tvfg = Tvfg::new(30.0, OrbitDirection::Ccw);
-    let tplus = TPlusLvfg::new(30.0, OrbitDirection::Ccw);
-    let chord = TPlusLvfg::new(30.0, OrbitDirection::Cw).with_aim(TangentAim::ChordMidpoint);
-    let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    let tplus = TangentLyapunov::new(30.0, OrbitDirection::Ccw);
+    let chord = TangentLyapunov::new(30.0, OrbitDirection::Cw).with_aim(TangentAim::ChordMidpoint);
+    let plus = TangentLyapunovPlus::new(30.0, OrbitDirection::Ccw);
     let p14 = plus.with_infeasible_orbit(InfeasibleOrbit::TurnLimited);
     let adapt = plus.with_infeasible_orbit(InfeasibleOrbit::AdaptRadius);
     let target = DVec2::new(5.0, 0.0);

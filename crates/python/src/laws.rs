@@ -12,7 +12,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyByteArray;
 use standoff_guidance::{
     GuidanceInput, GuidanceLaw, GuidanceMode, InfeasibleOrbit, L1, Lvfg, Npfg, OrbitDirection,
-    TPlusLvfg, TlvfgPlus, Tvfg, UavLimits, UavState,
+    TangentLyapunov, TangentLyapunovPlus, Tvfg, UavLimits, UavState,
 };
 use standoff_sim::{Keyed, LawKind};
 
@@ -152,9 +152,9 @@ fn build_law(
     let law: Box<dyn GuidanceLaw> = match kind {
         LawKind::Lvfg => Box::new(Lvfg::new(radius_m, dir)),
         LawKind::Tvfg => Box::new(Tvfg::new(radius_m, dir)),
-        LawKind::TLvfg => Box::new(TPlusLvfg::new(radius_m, dir)),
-        LawKind::TLvfgPlus => {
-            Box::new(TlvfgPlus::new(radius_m, dir).with_infeasible_orbit(infeasible))
+        LawKind::TangentLyapunov => Box::new(TangentLyapunov::new(radius_m, dir)),
+        LawKind::TangentLyapunovPlus => {
+            Box::new(TangentLyapunovPlus::new(radius_m, dir).with_infeasible_orbit(infeasible))
         }
         LawKind::Npfg => Box::new(Npfg::new(radius_m, dir, nominal_speed_m_s)),
         LawKind::L1 => return Ok(Law::L1(L1::new(radius_m, dir))),

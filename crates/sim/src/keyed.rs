@@ -13,7 +13,7 @@ use standoff_predict::ReachableModel;
 ///
 /// ```
 /// use standoff_sim::{Keyed, LawKind};
-/// assert_eq!(LawKind::from_key("tlvfg-plus"), Some(LawKind::TLvfgPlus));
+/// assert_eq!(LawKind::from_key("tlvfg-plus"), Some(LawKind::TangentLyapunovPlus));
 /// assert_eq!(LawKind::ALL.len(), 6);
 /// assert_eq!(
 ///     standoff_sim::keyed::unknown::<LawKind>("pid"),

@@ -6,7 +6,8 @@
 
 use glam::DVec2;
 use standoff_guidance::{
-    GuidanceCommand, GuidanceInput, GuidanceLaw, L1, Lvfg, Npfg, TPlusLvfg, TlvfgPlus, Tvfg,
+    GuidanceCommand, GuidanceInput, GuidanceLaw, L1, Lvfg, Npfg, TangentLyapunov,
+    TangentLyapunovPlus, Tvfg,
 };
 
 use crate::scenario::{LawKind, UavConfig};
@@ -16,8 +17,8 @@ use crate::scenario::{LawKind, UavConfig};
 pub(crate) enum Law {
     Lvfg(Lvfg),
     Tvfg(Tvfg),
-    TLvfg(TPlusLvfg),
-    TLvfgPlus(TlvfgPlus),
+    TangentLyapunov(TangentLyapunov),
+    TangentLyapunovPlus(TangentLyapunovPlus),
     Npfg(Npfg),
     L1(L1),
 }
@@ -30,9 +31,11 @@ impl Law {
         match cfg.law {
             LawKind::Lvfg => Self::Lvfg(Lvfg::new(radius_m, dir)),
             LawKind::Tvfg => Self::Tvfg(Tvfg::new(radius_m, dir).with_aim(cfg.tangent_aim)),
-            LawKind::TLvfg => Self::TLvfg(TPlusLvfg::new(radius_m, dir).with_aim(cfg.tangent_aim)),
-            LawKind::TLvfgPlus => Self::TLvfgPlus(
-                TlvfgPlus::new(radius_m, dir).with_infeasible_orbit(cfg.infeasible_orbit),
+            LawKind::TangentLyapunov => {
+                Self::TangentLyapunov(TangentLyapunov::new(radius_m, dir).with_aim(cfg.tangent_aim))
+            }
+            LawKind::TangentLyapunovPlus => Self::TangentLyapunovPlus(
+                TangentLyapunovPlus::new(radius_m, dir).with_infeasible_orbit(cfg.infeasible_orbit),
             ),
             LawKind::Npfg => Self::Npfg(Npfg::new(radius_m, dir, cfg.start.speed_m_s)),
             LawKind::L1 => Self::L1(L1::new(radius_m, dir)),
@@ -40,10 +43,12 @@ impl Law {
     }
 
     /// The same law, tlvfg-plus told the UAV's cruise speed (its (P16) comparison with
-    /// T+LVFG, `TlvfgPlus::with_cruise_speed`); the other laws as they are.
+    /// T+LVFG, `TangentLyapunovPlus::with_cruise_speed`); the other laws as they are.
     pub fn with_cruise_speed(self, speed_m_s: f64) -> Self {
         match self {
-            Self::TLvfgPlus(l) => Self::TLvfgPlus(l.with_cruise_speed(speed_m_s)),
+            Self::TangentLyapunovPlus(l) => {
+                Self::TangentLyapunovPlus(l.with_cruise_speed(speed_m_s))
+            }
             other => other,
         }
     }
@@ -52,8 +57,8 @@ impl Law {
         match self {
             Self::Lvfg(l) => l,
             Self::Tvfg(l) => l,
-            Self::TLvfg(l) => l,
-            Self::TLvfgPlus(l) => l,
+            Self::TangentLyapunov(l) => l,
+            Self::TangentLyapunovPlus(l) => l,
             Self::Npfg(l) => l,
             Self::L1(l) => l,
         }

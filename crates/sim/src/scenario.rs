@@ -26,9 +26,9 @@ pub enum LawKind {
     /// Tangent vector field guidance (eq. 5-7), key `tvfg`.
     Tvfg,
     /// The paper's hybrid T+LVFG (section 2.3), key `tlvfg`.
-    TLvfg,
+    TangentLyapunov,
     /// T+LVFG with speed control and feasibility handling (issue 9), key `tlvfg-plus`.
-    TLvfgPlus,
+    TangentLyapunovPlus,
     /// Baseline: PX4's NPFG loiter about the target (`standoff_guidance::Npfg`), key
     /// `npfg`; nominal airspeed `speed_m_s`, maximum `speed_max_m_s`.
     Npfg,
@@ -43,8 +43,8 @@ impl Keyed for LawKind {
     const ALL: &'static [Self] = &[
         Self::Lvfg,
         Self::Tvfg,
-        Self::TLvfg,
-        Self::TLvfgPlus,
+        Self::TangentLyapunov,
+        Self::TangentLyapunovPlus,
         Self::Npfg,
         Self::L1,
     ];
@@ -53,8 +53,8 @@ impl Keyed for LawKind {
         match self {
             Self::Lvfg => "lvfg",
             Self::Tvfg => "tvfg",
-            Self::TLvfg => "tlvfg",
-            Self::TLvfgPlus => "tlvfg-plus",
+            Self::TangentLyapunov => "tlvfg",
+            Self::TangentLyapunovPlus => "tlvfg-plus",
             Self::Npfg => "npfg",
             Self::L1 => "l1",
         }
@@ -78,7 +78,7 @@ impl LawKind {
     /// True for the laws that schedule their own airspeed (`tlvfg-plus`, `npfg`); the
     /// others fly the UAV's nominal `speed_m_s`.
     pub fn schedules_airspeed(self) -> bool {
-        matches!(self, Self::TLvfgPlus | Self::Npfg)
+        matches!(self, Self::TangentLyapunovPlus | Self::Npfg)
     }
 }
 

@@ -7,7 +7,7 @@ pub fn law_label(law: LawKind) -> &'static str {
     match law {
         LawKind::Lvfg => "LVFG",
         LawKind::Tvfg => "TVFG",
-        LawKind::TLvfg => "T+LVFG",
+        LawKind::TangentLyapunov => "T+LVFG",
         LawKind::Npfg => "NPFG",
         LawKind::L1 => "L1",
         _ => "T+LVFG+",

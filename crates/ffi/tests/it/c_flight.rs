@@ -9,8 +9,8 @@ use std::process::Command;
 
 use glam::DVec2;
 use standoff_guidance::{
-    GuidanceInput, GuidanceLaw, GuidanceMode, Lvfg, OrbitDirection, TPlusLvfg, TlvfgPlus,
-    UavLimits, UavState,
+    GuidanceInput, GuidanceLaw, GuidanceMode, Lvfg, OrbitDirection, TangentLyapunov,
+    TangentLyapunovPlus, UavLimits, UavState,
 };
 
 /// Largest allowed position difference between the C and the Rust trajectory (m).
@@ -200,8 +200,8 @@ fn c_program_flies_the_rust_trajectories_and_gets_error_codes() {
     let ccw = OrbitDirection::Ccw;
     let laws: [(&str, Box<dyn GuidanceLaw>); 3] = [
         ("lvfg", Box::new(Lvfg::new(30.0, ccw))),
-        ("tlvfg", Box::new(TPlusLvfg::new(30.0, ccw))),
-        ("tlvfg-plus", Box::new(TlvfgPlus::new(30.0, ccw))),
+        ("tlvfg", Box::new(TangentLyapunov::new(30.0, ccw))),
+        ("tlvfg-plus", Box::new(TangentLyapunovPlus::new(30.0, ccw))),
     ];
     let scenarios = [
         ("fig12-wind02", (2.0, -45.0), (0.0, 0.0), 600),

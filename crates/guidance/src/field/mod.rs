@@ -65,7 +65,7 @@ pub struct GuidanceCommand {
     /// then a best effort.
     pub feasible: bool,
     /// What the law is doing: [`GuidanceMode::Nominal`] for the paper's three laws; the
-    /// regime of [`crate::TlvfgPlus`] otherwise.
+    /// regime of [`crate::TangentLyapunovPlus`] otherwise.
     pub mode: GuidanceMode,
 }
 
@@ -91,7 +91,7 @@ impl GuidanceCommand {
 
 /// What a guidance law is doing at one sample (reported in [`GuidanceCommand::mode`]).
 ///
-/// The paper's laws always report [`GuidanceMode::Nominal`]; [`crate::TlvfgPlus`] reports
+/// The paper's laws always report [`GuidanceMode::Nominal`]; [`crate::TangentLyapunovPlus`] reports
 /// how it handles a standoff orbit that cannot be flown.
 /// `#[non_exhaustive]`: a later version may add modes, so a `match` needs a `_` arm.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -108,8 +108,10 @@ pub enum GuidanceMode {
     },
     /// The requested circle needs more heading rate than the UAV has, but the drift is
     /// below `v_min`: flying the requested circle at the minimum airspeed anyway (the
-    /// default of [`crate::TlvfgPlus`]), the turn limit widening its downwind side.
-    /// `min_circle_radius_m` is the smallest circle that could be flown exactly (P9).
+    /// default of [`crate::TangentLyapunovPlus`]), the turn limit widening its downwind side.
+    ///
+    /// `min_circle_radius_m` is the smallest circle that could be flown exactly
+    /// ([`crate::forward_orbit_radius_bound_m`] bounds it from below).
     TurnLimited {
         /// Radius of the smallest circle that could be flown exactly (m).
         min_circle_radius_m: f64,
@@ -126,7 +128,7 @@ pub enum GuidanceMode {
 /// A guidance law: a field of desired relative-velocity directions around the target
 /// and the heading command that follows it.
 ///
-/// Implemented by [`crate::Lvfg`], [`crate::Tvfg`] and [`crate::TPlusLvfg`], and for `&L`
+/// Implemented by [`crate::Lvfg`], [`crate::Tvfg`] and [`crate::TangentLyapunov`], and for `&L`
 /// and (with the `std` feature) `Box<L>` (also `Box<dyn GuidanceLaw>`) so generic code
 /// takes trait objects.
 pub trait GuidanceLaw: Send + Sync {

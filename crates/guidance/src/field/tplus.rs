@@ -13,11 +13,11 @@ use crate::{GuidanceCommand, GuidanceInput, GuidanceLaw, OrbitDirection, Tangent
 /// LVFG's field is the orbit tangent, which is also the limit of TVFG's field as the UAV
 /// approaches the circle from outside, so the switch is continuous.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TPlusLvfg {
+pub struct TangentLyapunov {
     tvfg: Tvfg,
 }
 
-impl TPlusLvfg {
+impl TangentLyapunov {
     /// T+LVFG for standoff radius `radius_m` orbiting in `direction`, with the paper's
     /// [`TangentAim::TangentPoint`]. A NaN or negative radius counts as 0.
     pub fn new(radius_m: f64, direction: OrbitDirection) -> Self {
@@ -44,14 +44,14 @@ impl TPlusLvfg {
     }
 }
 
-impl GuidanceLaw for TPlusLvfg {
+impl GuidanceLaw for TangentLyapunov {
     /// TVFG's unit field outside the circle, LVFG's inside and on it; zero for non-finite
     /// `rel_pos`.
     ///
     /// ```
     /// use glam::DVec2;
-    /// use standoff_guidance::{GuidanceLaw, OrbitDirection, TPlusLvfg};
-    /// let law = TPlusLvfg::new(30.0, OrbitDirection::Ccw);
+    /// use standoff_guidance::{GuidanceLaw, OrbitDirection, TangentLyapunov};
+    /// let law = TangentLyapunov::new(30.0, OrbitDirection::Ccw);
     /// assert_eq!(law.field(DVec2::ZERO), DVec2::X); // LVFG at the target
     /// assert!((law.field(DVec2::new(30.0, 0.0)) - DVec2::Y).length() < 1e-15);
     /// ```
@@ -88,7 +88,7 @@ mod tests {
     #[test]
     fn switches_between_tvfg_and_lvfg() {
         for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
-            let law = TPlusLvfg::new(40.0, dir);
+            let law = TangentLyapunov::new(40.0, dir);
             let lvfg = Lvfg::new(40.0, dir);
             let tvfg = Tvfg::new(40.0, dir);
             for p in [DVec2::new(10.0, -3.0), DVec2::new(0.0, -40.0)] {

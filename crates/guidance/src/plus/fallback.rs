@@ -1,4 +1,4 @@
-//! The fallbacks of [`crate::TlvfgPlus`] when no orbit keeps the target in view: station
+//! The fallbacks of [`crate::TangentLyapunovPlus`] when no orbit keeps the target in view: station
 //! keeping upwind (eq. P10) and minimum drift (eq. P11).
 
 use glam::DVec2;

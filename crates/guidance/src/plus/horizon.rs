@@ -175,8 +175,8 @@ const MAX_VARS: usize = 2 * MAX_HORIZON;
 /// Entries of the lower triangle of the normal matrix of the longest plan.
 const MAX_TRI: usize = MAX_VARS * (MAX_VARS + 1) / 2;
 
-/// Working memory of the receding-horizon plan of [`crate::TlvfgPlus`], about 31 KB, for
-/// [`TlvfgPlus::command_with`](crate::TlvfgPlus::command_with): made once (boxed, or in a
+/// Working memory of the receding-horizon plan of [`crate::TangentLyapunovPlus`], about 31 KB, for
+/// [`TangentLyapunovPlus::command_with`](crate::TangentLyapunovPlus::command_with): made once (boxed, or in a
 /// static, at start-up) and reused from command to command, so that a flight-controller
 /// task with a small stack keeps it elsewhere ([`crate::GuidanceLaw::command`] makes one
 /// on its own stack). The Jacobian of the longest plan, its normal matrix and the Cholesky

@@ -1,7 +1,7 @@
 //! `tlvfg-plus` (not in the paper): T+LVFG with speed control, turn-limit feasibility,
 //! a receding-horizon plan for orbits the turn limit cannot hold, and fallbacks.
 //!
-//! The law and its equations are documented on [`TlvfgPlus`].
+//! The law and its equations are documented on [`TangentLyapunovPlus`].
 
 pub mod air;
 pub mod fallback;
@@ -12,8 +12,8 @@ mod phase_table;
 use glam::DVec2;
 
 use crate::{
-    GuidanceCommand, GuidanceInput, GuidanceLaw, GuidanceMode, OrbitDirection, TPlusLvfg,
-    TangentAim, UavState,
+    GuidanceCommand, GuidanceInput, GuidanceLaw, GuidanceMode, OrbitDirection, TangentAim,
+    TangentLyapunov, UavState,
 };
 
 pub use fallback::{minimum_drift, station_keeping};
@@ -24,12 +24,14 @@ pub use orbit::{OrbitPlan, forward_orbit_radius_bound_m, plan_orbit};
 /// hold the orbit, a receding-horizon plan (or the smallest feasible circle) when it
 /// cannot, station keeping upwind and minimum drift when the drift is too strong, and the
 /// curvature feed-forward of the sampled loop. Each command reports what it does
-/// ([`GuidanceMode`]); the equations, numbered (P1)-(P16), follow the example.
+/// ([`GuidanceMode`]).
+///
+/// The equations are this crate's own, numbered P1-P16; they follow the example.
 ///
 /// ```
 /// use glam::DVec2;
 /// use standoff_guidance::*;
-/// let law = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+/// let law = TangentLyapunovPlus::new(30.0, OrbitDirection::Ccw);
 /// let limits = UavLimits { speed_min_m_s: 10.0, speed_max_m_s: 20.0,
 ///     turn_rate_max_rad_s: 30f64.to_radians(), min_turn_radius_m: None };
 /// let mut uav = UavState::new(DVec2::new(200.0, 0.0), 0.0, 14.0);
@@ -46,7 +48,7 @@ pub use orbit::{OrbitPlan, forward_orbit_radius_bound_m, plan_orbit};
 /// assert!((uav.pos - DVec2::new(-30.0, 0.0)).length() < 1.0); // upwind, on the circle
 /// ```
 ///
-/// [`TlvfgPlus`] keeps the paper's T+LVFG geometry (tangent approach, LVFG inside) and
+/// [`TangentLyapunovPlus`] keeps the paper's T+LVFG geometry (tangent approach, LVFG inside) and
 /// adds what the paper's constant-speed law lacks once the target moves fast or the wind
 /// is strong. The equations are this crate's own, numbered (P1)...; `sigma = +1` for a
 /// counter-clockwise orbit, `-1` for clockwise; `x` is the 2-D cross product.
@@ -175,7 +177,7 @@ pub use orbit::{OrbitPlan, forward_orbit_radius_bound_m, plan_orbit};
 /// 5 m/s target due east: 3.15 m against 2.83 m): the plan then flips between two
 /// patterns mid-turn.
 ///
-/// **(P16) Never worse than the paper's law** (issue 18; [`TlvfgPlus::with_cruise_speed`]):
+/// **(P16) Never worse than the paper's law** (issue 18; [`TangentLyapunovPlus::with_cruise_speed`]):
 /// told the cruise speed `V_c` at which the paper's T+LVFG would fly, the law flies, within
 /// one radius outside the circle, its own command (P7-P15) and the paper's T+LVFG at
 /// constant airspeeds `V_c` and `BASELINE_SPEEDS` = 9 airspeeds evenly across the band,
@@ -223,39 +225,44 @@ pub use orbit::{OrbitPlan, forward_orbit_radius_bound_m, plan_orbit};
 ///   about `s^2 / (R D)`). The law holds station instead (simpler, range exactly `R`).
 /// - The lead uses the target's velocity only: [`GuidanceInput`] carries no acceleration.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TlvfgPlus {
+pub struct TangentLyapunovPlus {
     radius_m: f64,
     direction: OrbitDirection,
     infeasible: InfeasibleOrbit,
     cruise_speed_m_s: Option<f64>,
 }
 
-/// What [`TlvfgPlus`] flies when the requested circle needs more heading rate than the
-/// UAV has while the drift is below `v_min` (eq. P8-P9, P14, P15).
-/// `#[non_exhaustive]`: a later version may add choices.
+/// What [`TangentLyapunovPlus`] flies when the requested circle needs more heading rate than the
+/// UAV has while the drift is below `v_min`.
+///
+/// Its equations: P8-P9, P14, P15. `#[non_exhaustive]`: a later version may add choices.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 #[non_exhaustive]
 pub enum InfeasibleOrbit {
-    /// (P15) The (P14) pattern refined each sample by a receding-horizon plan of the next
-    /// `full_turn_steps` samples that keeps the sampled range nearest the
+    /// The turn-limited pattern of [`InfeasibleOrbit::TurnLimited`] refined each sample by
+    /// a receding-horizon plan over one full turn that keeps the sampled range nearest the
     /// requested radius ([`GuidanceMode::TurnLimited`]; fig13, 5 m/s target: RMS 2.8 m
-    /// about 30 m). Station keeping (P10) is refined the same way.
+    /// about 30 m). Station keeping is refined the same way.
+    ///
+    /// Equations P15 (P14 its start, P10 the hold).
     #[default]
     RecedingHorizon,
-    /// (P14) The requested circle at the minimum airspeed, with the turn limit widening
+    /// The requested circle at the minimum airspeed, with the turn limit widening
     /// its downwind side ([`GuidanceMode::TurnLimited`]): not a circle, but much closer
     /// to the requested range (fig13, 5 m/s target: RMS 5.3 m about 30 m against 13.6 m).
-    /// Station keeping is the plain (P10) hold. No plan: about 8 us per command against
+    ///
+    /// Equation P14; station keeping is the plain P10 hold. No plan: about 8 us per command against
     /// about 90 us (orbit) and 220 us (hold) for [`InfeasibleOrbit::RecedingHorizon`]
     /// (`docs/performance.md`).
     TurnLimited,
-    /// (P8) The smallest circle that can be flown exactly
+    /// The smallest circle that can be flown exactly
     /// ([`GuidanceMode::RadiusAdapted`]): constant range, but that much farther out.
-    /// Station keeping is the plain (P10) hold.
+    ///
+    /// Equation P8; station keeping is the plain P10 hold.
     AdaptRadius,
 }
 
-impl TlvfgPlus {
+impl TangentLyapunovPlus {
     /// `tlvfg-plus` for standoff radius `radius_m` orbiting in `direction`. A NaN or
     /// negative radius counts as 0.
     pub fn new(radius_m: f64, direction: OrbitDirection) -> Self {
@@ -268,9 +275,10 @@ impl TlvfgPlus {
     }
 
     /// The same law told the airspeed the paper's laws would fly, the UAV's cruise
-    /// speed (m/s): (P16) then also flies T+LVFG at that airspeed (clamped into the
-    /// band) over the horizon against its own command. A non-finite or non-positive speed
-    /// counts as not told.
+    /// speed (m/s): it then also flies the paper's law at that airspeed (clamped into the
+    /// band) over the horizon against its own command, and is never predicted worse.
+    ///
+    /// Equation P16. A non-finite or non-positive speed counts as not told.
     pub fn with_cruise_speed(self, speed_m_s: f64) -> Self {
         Self {
             cruise_speed_m_s: (speed_m_s.is_finite() && speed_m_s > 0.0).then_some(speed_m_s),
@@ -347,7 +355,8 @@ impl TlvfgPlus {
     /// Orbit (requested or adapted radius): T+LVFG with the chord-midpoint aim (P13) at
     /// the airspeed of the schedule (P7) for the current course.
     fn orbit_command(&self, input: &GuidanceInput, plan: &OrbitPlan) -> GuidanceCommand {
-        let law = TPlusLvfg::new(plan.radius_m, self.direction).with_aim(TangentAim::ChordMidpoint);
+        let law =
+            TangentLyapunov::new(plan.radius_m, self.direction).with_aim(TangentAim::ChordMidpoint);
         let d = input.wind_vel - input.target_vel;
         let d = if d.is_finite() { d } else { DVec2::ZERO };
         let (lo, hi) = orbit::speed_band(&input.limits);
@@ -358,7 +367,8 @@ impl TlvfgPlus {
 
     /// (P14) Turn-limited orbit: the requested circle, chord-midpoint aim, at `v_min`.
     fn turn_limited_command(&self, input: &GuidanceInput, plan: &OrbitPlan) -> GuidanceCommand {
-        let law = TPlusLvfg::new(self.radius_m, self.direction).with_aim(TangentAim::ChordMidpoint);
+        let law =
+            TangentLyapunov::new(self.radius_m, self.direction).with_aim(TangentAim::ChordMidpoint);
         let (lo, _) = orbit::speed_band(&input.limits);
         let mode = GuidanceMode::TurnLimited {
             min_circle_radius_m: plan.min_radius_m,
@@ -466,7 +476,7 @@ impl TlvfgPlus {
             roll_out(&plan, own_law, moves);
             model.cost(moves)
         });
-        let paper = TPlusLvfg::new(self.radius_m, self.direction);
+        let paper = TangentLyapunov::new(self.radius_m, self.direction);
         let (lo, hi) = orbit::speed_band(&input.limits);
         let at = |i: &GuidanceInput, v: f64| {
             let i = GuidanceInput {
@@ -540,7 +550,7 @@ fn roll_out(
 /// radius outside) the speed ramps up to `v_max` for the approach. Reports `mode`.
 fn fly_circle(
     input: &GuidanceInput,
-    law: &TPlusLvfg,
+    law: &TangentLyapunov,
     v_orbit: f64,
     mode: GuidanceMode,
 ) -> GuidanceCommand {
@@ -566,18 +576,18 @@ fn fly_circle(
     }
 }
 
-impl GuidanceLaw for TlvfgPlus {
+impl GuidanceLaw for TangentLyapunovPlus {
     /// The T+LVFG field of the requested circle (chord-midpoint aim): the direction the
     /// law follows in [`GuidanceMode::Nominal`]. It ignores drift, so it is not the
     /// direction flown in the other modes.
     fn field(&self, rel_pos: DVec2) -> DVec2 {
-        TPlusLvfg::new(self.radius_m, self.direction)
+        TangentLyapunov::new(self.radius_m, self.direction)
             .with_aim(TangentAim::ChordMidpoint)
             .field(rel_pos)
     }
 
     /// Chooses the mode from the drift and the limits and flies it. Always finite. The receding
-    /// horizon's working memory (31 KB) is then on the stack; [`TlvfgPlus::command_with`]
+    /// horizon's working memory (31 KB) is then on the stack; [`TangentLyapunovPlus::command_with`]
     /// takes it from the caller.
     fn command(&self, input: &GuidanceInput) -> GuidanceCommand {
         self.command_in(input, None)
@@ -588,7 +598,7 @@ impl GuidanceLaw for TlvfgPlus {
     }
 }
 
-impl TlvfgPlus {
+impl TangentLyapunovPlus {
     /// [`GuidanceLaw::command`] with the receding horizon's working memory `scratch`
     /// (made once, e.g. at start-up, and reused): the same command, bit for bit, within a
     /// few KB of stack (`docs/performance.md`), for flight-controller tasks with small
@@ -597,7 +607,7 @@ impl TlvfgPlus {
     /// ```
     /// use glam::DVec2;
     /// use standoff_guidance::*;
-    /// let law = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    /// let law = TangentLyapunovPlus::new(30.0, OrbitDirection::Ccw);
     /// let mut scratch = Box::new(HorizonScratch::new());
     /// let input = GuidanceInput { rel_pos: DVec2::new(33.0, 4.0), target_vel: DVec2::new(5.0, 0.0),
     ///     wind_vel: DVec2::ZERO, uav: UavState::new(DVec2::new(33.0, 4.0), 1.6, 14.0),
@@ -682,7 +692,7 @@ pub(crate) mod tests {
 
     #[test]
     fn orbit_speed_follows_the_schedule() {
-        let law = TlvfgPlus::new(60.0, OrbitDirection::Ccw);
+        let law = TangentLyapunovPlus::new(60.0, OrbitDirection::Ccw);
         // Stationary target, calm: on the circle at the minimum speed.
         let cmd = law.command(&input(DVec2::new(60.5, 0.0), DVec2::ZERO, DVec2::ZERO));
         assert_eq!(cmd.mode, GuidanceMode::Nominal);
@@ -701,7 +711,7 @@ pub(crate) mod tests {
 
     #[test]
     fn modes_follow_the_drift() {
-        let law = TlvfgPlus::new(30.0, OrbitDirection::Cw);
+        let law = TangentLyapunovPlus::new(30.0, OrbitDirection::Cw);
         let p = DVec2::new(40.0, 10.0);
         let mode = |tv: DVec2, w: DVec2| law.command(&input(p, tv, w)).mode;
         assert_eq!(mode(DVec2::ZERO, DVec2::ZERO), GuidanceMode::Nominal);
@@ -726,7 +736,7 @@ pub(crate) mod tests {
 
     #[test]
     fn near_the_hold_orbit_boundary_the_mode_follows_the_position() {
-        let law = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+        let law = TangentLyapunovPlus::new(30.0, OrbitDirection::Ccw);
         // Find a target speed where hold excursion and orbit excess nearly balance.
         let limits = input(DVec2::ZERO, DVec2::ZERO, DVec2::ZERO).limits;
         let speed = (0..400)
@@ -791,7 +801,7 @@ pub(crate) mod tests {
         prop_assume!(drift.length() < vmin);
         let uav = UavState::new(rel_pos, heading, vmin);
         let input = GuidanceInput { rel_pos, target_vel: -drift, wind_vel: DVec2::ZERO, uav, limits, dt_s: dt };
-        let cmd = TlvfgPlus::new(r, dir).command(&input);
+        let cmd = TangentLyapunovPlus::new(r, dir).command(&input);
         prop_assert!(cmd.heading_rad.is_finite() && cmd.speed_m_s.is_finite());
         prop_assert!(cmd.speed_m_s >= vmin && cmd.speed_m_s <= vmin + band);
         use GuidanceMode::{StationKeeping, TurnLimited};
@@ -807,7 +817,7 @@ pub(crate) mod tests {
 
     #[test]
     fn bad_input_gives_finite_commands() {
-        let law = TlvfgPlus::new(f64::NAN, OrbitDirection::Ccw);
+        let law = TangentLyapunovPlus::new(f64::NAN, OrbitDirection::Ccw);
         for p in [DVec2::ZERO, DVec2::NAN, DVec2::splat(1e300)] {
             for w in [DVec2::ZERO, DVec2::NAN, DVec2::new(1e300, 0.0)] {
                 let mut i = input(p, DVec2::ZERO, w);

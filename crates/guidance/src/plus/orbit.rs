@@ -299,7 +299,11 @@ impl<'a> OrbitSamples<'a> {
     }
 }
 
-/// Lower bound on the radius of any forward relative orbit (eq. P9): at the downwind
+/// Lower bound (m) on the radius of any orbit about a target drifting at `drift_m_s`
+/// relative to the air (`|wind - target velocity|`), whatever the airspeed schedule: no
+/// smaller circle can be flown exactly.
+///
+/// Derivation (eq. P9 of [`crate::TangentLyapunovPlus`]): at the downwind
 /// point the air velocity is `(s - D) t_hat` with `s - D >= speed_min` and the heading rate
 /// is `s^2 / (R (s - D))`, so `R >= min_{s >= D + v_min} s^2 / ((s - D) w_max)`; for
 /// `D <= v_min` this is `(D + v_min)^2 / (v_min w_max)`.

@@ -3,7 +3,7 @@
 
 use glam::DVec2;
 use standoff_guidance::{
-    GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, TangentAim, Tvfg, UavState, asb_lvfg,
+    GuidanceLaw, Lvfg, OrbitDirection, TangentAim, TangentLyapunov, Tvfg, UavState, asb_lvfg,
 };
 
 use crate::flight::still;
@@ -22,8 +22,8 @@ fn every_law_orbits_in_its_direction() {
         let laws: [Box<dyn GuidanceLaw>; 4] = [
             Box::new(Lvfg::new(40.0, dir)),
             Box::new(Tvfg::new(40.0, dir)),
-            Box::new(TPlusLvfg::new(40.0, dir)),
-            Box::new(TPlusLvfg::new(40.0, dir).with_aim(TangentAim::ChordMidpoint)),
+            Box::new(TangentLyapunov::new(40.0, dir)),
+            Box::new(TangentLyapunov::new(40.0, dir).with_aim(TangentAim::ChordMidpoint)),
         ];
         for law in &laws {
             let start = UavState::new(DVec2::new(150.0, 90.0), 1.0, 14.0);
@@ -60,7 +60,7 @@ fn tangent_laws_reach_the_orbit_sooner_than_lvfg_prop2() {
         for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
             let lvfg = distance_to_orbit(&Lvfg::new(30.0, dir), start);
             let tvfg = distance_to_orbit(&Tvfg::new(30.0, dir), start);
-            let tplus = distance_to_orbit(&TPlusLvfg::new(30.0, dir), start);
+            let tplus = distance_to_orbit(&TangentLyapunov::new(30.0, dir), start);
             assert!(
                 tvfg < lvfg,
                 "rho {rho} {dir:?}: TVFG {tvfg} m, LVFG {lvfg} m"

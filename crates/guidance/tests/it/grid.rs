@@ -4,7 +4,7 @@
 
 use glam::DVec2;
 use standoff_guidance::{
-    Lvfg, OrbitDirection, TPlusLvfg, TangentAim, UavState, asb_bound_tlvfg, asb_lvfg,
+    Lvfg, OrbitDirection, TangentAim, TangentLyapunov, UavState, asb_bound_tlvfg, asb_lvfg,
 };
 
 use crate::flight::still;
@@ -73,7 +73,7 @@ fn paper_tplus_bias_between_prop3_i_and_two_cycle_limit_and_below_third_of_lvfg(
     for r in RADII_M {
         for dt in DTS_S {
             let l = SPEED * dt;
-            let law = TPlusLvfg::new(r, OrbitDirection::Ccw);
+            let law = TangentLyapunov::new(r, OrbitDirection::Ccw);
             let lower = asb_bound_tlvfg(r, SPEED, dt);
             let upper = ((r * r + l * l).sqrt() - r) / 2.0;
             let third = asb_lvfg(r, SPEED, dt) / 3.0;
@@ -99,7 +99,7 @@ fn paper_tplus_bias_between_prop3_i_and_two_cycle_limit_and_below_third_of_lvfg(
 /// T+LVFG on average over approach phases, not for every phase.
 #[test]
 fn paper_tplus_r40_dt1_mean_over_phases_at_most_0_7_m() {
-    let law = TPlusLvfg::new(40.0, OrbitDirection::Ccw);
+    let law = TangentLyapunov::new(40.0, OrbitDirection::Ccw);
     let biases: Vec<f64> = phase_starts(40.0, 1.0, OrbitDirection::Ccw)
         .into_iter()
         .map(|s| still(&law, 1.0).asb(s, DURATION_S))
@@ -115,7 +115,7 @@ fn chord_midpoint_tplus_bias_equals_prop3_i_from_every_start() {
     for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
         for r in RADII_M {
             for dt in DTS_S {
-                let law = TPlusLvfg::new(r, dir).with_aim(TangentAim::ChordMidpoint);
+                let law = TangentLyapunov::new(r, dir).with_aim(TangentAim::ChordMidpoint);
                 let bound = asb_bound_tlvfg(r, SPEED, dt);
                 let mut starts = phase_starts(r, dt, dir);
                 starts.push(far_start());

@@ -3,8 +3,8 @@
 
 use glam::DVec2;
 use standoff_guidance::{
-    GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, TangentAim, Tvfg, UavState, min_orbit_radius_m,
-    orbit_feasible,
+    GuidanceLaw, Lvfg, OrbitDirection, TangentAim, TangentLyapunov, Tvfg, UavState,
+    min_orbit_radius_m, orbit_feasible,
 };
 
 use crate::flight::{paper_limits, still};
@@ -19,8 +19,10 @@ fn radius_below_turn_limit_radius_is_flagged_and_not_held() {
     let laws: [Box<dyn GuidanceLaw>; 4] = [
         Box::new(Lvfg::new(20.0, OrbitDirection::Ccw)),
         Box::new(Tvfg::new(20.0, OrbitDirection::Ccw)),
-        Box::new(TPlusLvfg::new(20.0, OrbitDirection::Ccw)),
-        Box::new(TPlusLvfg::new(20.0, OrbitDirection::Cw).with_aim(TangentAim::ChordMidpoint)),
+        Box::new(TangentLyapunov::new(20.0, OrbitDirection::Ccw)),
+        Box::new(
+            TangentLyapunov::new(20.0, OrbitDirection::Cw).with_aim(TangentAim::ChordMidpoint),
+        ),
     ];
     for law in &laws {
         for dt in [0.1, 0.5, 1.0] {

@@ -3,7 +3,7 @@
 
 use glam::DVec2;
 use standoff_guidance::{
-    GuidanceCommand, GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TPlusLvfg, TangentAim,
+    GuidanceCommand, GuidanceInput, GuidanceLaw, Lvfg, OrbitDirection, TangentAim, TangentLyapunov,
     UavState,
 };
 
@@ -47,8 +47,10 @@ fn start() -> UavState {
 fn compensated_laws_hold_the_orbit_of_a_moving_target_in_wind() {
     let laws: [Box<dyn GuidanceLaw>; 3] = [
         Box::new(Lvfg::new(60.0, OrbitDirection::Ccw)),
-        Box::new(TPlusLvfg::new(60.0, OrbitDirection::Ccw)),
-        Box::new(TPlusLvfg::new(60.0, OrbitDirection::Cw).with_aim(TangentAim::ChordMidpoint)),
+        Box::new(TangentLyapunov::new(60.0, OrbitDirection::Ccw)),
+        Box::new(
+            TangentLyapunov::new(60.0, OrbitDirection::Cw).with_aim(TangentAim::ChordMidpoint),
+        ),
     ];
     for law in &laws {
         let f = flight(law.as_ref());
@@ -65,7 +67,7 @@ fn compensated_laws_hold_the_orbit_of_a_moving_target_in_wind() {
 #[test]
 fn compensation_beats_flying_the_field_blind() {
     for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
-        let with = TPlusLvfg::new(60.0, dir);
+        let with = TangentLyapunov::new(60.0, dir);
         let blind = Uncompensated(with);
         let a = flight(&with).asb(start(), 1500.0);
         let b = flight(&blind).asb(start(), 1500.0);
@@ -75,7 +77,7 @@ fn compensation_beats_flying_the_field_blind() {
 
 #[test]
 fn drift_faster_than_the_uav_gives_infeasible_but_finite_commands() {
-    let law = TPlusLvfg::new(60.0, OrbitDirection::Ccw);
+    let law = TangentLyapunov::new(60.0, OrbitDirection::Ccw);
     let windy = Flight {
         wind_vel: DVec2::new(18.0, 0.0),
         ..still(&law, 1.0)

@@ -5,7 +5,9 @@
 
 use glam::DVec2;
 use proptest::prelude::*;
-use standoff_guidance::{GuidanceLaw, OrbitDirection, TPlusLvfg, TlvfgPlus, UavLimits, UavState};
+use standoff_guidance::{
+    GuidanceLaw, OrbitDirection, TangentLyapunov, TangentLyapunovPlus, UavLimits, UavState,
+};
 
 use crate::flight::Flight;
 
@@ -65,8 +67,8 @@ proptest! {
         let wind_vel = wind_speed * DVec2::from_angle(wind_dir);
         let start = UavState::new(start_range * DVec2::from_angle(start_bearing), heading, cruise);
         let fov_radius_m = radius + 20.0;
-        let plus = TlvfgPlus::new(radius, dir).with_cruise_speed(cruise);
-        let paper = TPlusLvfg::new(radius, dir);
+        let plus = TangentLyapunovPlus::new(radius, dir).with_cruise_speed(cruise);
+        let paper = TangentLyapunov::new(radius, dir);
         let flight = |law| Flight { law, limits, wind_vel, target_vel, dt_s: 1.0 };
         let (rms, fov) = metrics(&flight(&plus as &dyn GuidanceLaw), start, fov_radius_m);
         let (paper_rms, paper_fov) = metrics(&flight(&paper), start, fov_radius_m);

@@ -4,8 +4,8 @@
 use approx::assert_abs_diff_eq;
 use glam::DVec2;
 use standoff_guidance::{
-    GuidanceLaw, GuidanceMode, InfeasibleOrbit, OrbitDirection, TPlusLvfg, TlvfgPlus, UavLimits,
-    UavState, asb_bound_tlvfg, forward_orbit_radius_bound_m,
+    GuidanceLaw, GuidanceMode, InfeasibleOrbit, OrbitDirection, TangentLyapunov,
+    TangentLyapunovPlus, UavLimits, UavState, asb_bound_tlvfg, forward_orbit_radius_bound_m,
 };
 
 use crate::flight::Flight;
@@ -116,7 +116,7 @@ fn fig13_target() -> DVec2 {
 
 #[test]
 fn calm_stationary_orbit_flies_at_min_speed_and_reaches_prop3_bias() {
-    let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    let plus = TangentLyapunovPlus::new(30.0, OrbitDirection::Ccw);
     let run = fly(
         &plus,
         band_limits(),
@@ -129,7 +129,7 @@ fn calm_stationary_orbit_flies_at_min_speed_and_reaches_prop3_bias() {
     // Orbit at v_min = 10 m/s: the chord-midpoint polygon of Prop. 3(i) with L = 10 m.
     let expect = asb_bound_tlvfg(30.0, 10.0, 1.0);
     assert_abs_diff_eq!(run.rms_second_half(30.0), expect, epsilon = 1e-3);
-    let tlvfg = TPlusLvfg::new(30.0, OrbitDirection::Ccw);
+    let tlvfg = TangentLyapunov::new(30.0, OrbitDirection::Ccw);
     let paper = fly(
         &tlvfg,
         band_limits(),
@@ -146,14 +146,14 @@ fn slow_target_in_wind_is_orbited_nominally_and_closer_than_tlvfg() {
     // Drift |wind - target| about 3 m/s: a 60 m orbit is feasible with the schedule.
     let tv = 2.0 * DVec2::from_angle(18f64.to_radians());
     let w = wind(1.5, -45.0);
-    let plus = TlvfgPlus::new(60.0, OrbitDirection::Cw);
+    let plus = TangentLyapunovPlus::new(60.0, OrbitDirection::Cw);
     let run = fly(&plus, band_limits(), fig13_start(), tv, w, 600.0);
     let half = &run.modes[run.modes.len() / 2..];
     assert!(half.iter().all(|m| *m == GuidanceMode::Nominal));
     let i = run.orbit_index(60.0, 2.0).expect("orbit reached");
     assert_eq!(run.fov_fraction_from(i, 80.0), 1.0);
     let paper = fly(
-        &TPlusLvfg::new(60.0, OrbitDirection::Cw),
+        &TangentLyapunov::new(60.0, OrbitDirection::Cw),
         band_limits(),
         fig13_start(),
         tv,
@@ -180,7 +180,7 @@ fn fig13_moving_target_held_within_3_m_in_view_and_adapted_circle_on_request() {
         let fly_law = |law: &dyn GuidanceLaw| {
             fly(law, band_limits(), fig13_start(), fig13_target(), w, 300.0)
         };
-        let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+        let plus = TangentLyapunovPlus::new(30.0, OrbitDirection::Ccw);
         let run = fly_law(&plus);
         let GuidanceMode::TurnLimited {
             min_circle_radius_m,
@@ -210,7 +210,7 @@ fn fig13_moving_target_held_within_3_m_in_view_and_adapted_circle_on_request() {
         let about_adapted = circle.rms_second_half(radius_m);
         assert!(about_adapted < 1.5, "rms about {radius_m}: {about_adapted}");
 
-        let paper = fly_law(&TPlusLvfg::new(30.0, OrbitDirection::Ccw));
+        let paper = fly_law(&TangentLyapunov::new(30.0, OrbitDirection::Ccw));
         let (p14_rms, circle_rms, paper_rms) = (
             p14.rms_second_half(30.0),
             circle.rms_second_half(30.0),
@@ -228,14 +228,14 @@ fn fig13_moving_target_held_within_3_m_in_view_and_adapted_circle_on_request() {
 #[test]
 fn wind_13_holds_station_upwind_in_view() {
     let w = wind(13.0, -45.0);
-    let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    let plus = TangentLyapunovPlus::new(30.0, OrbitDirection::Ccw);
     let run = fly(&plus, band_limits(), fig13_start(), DVec2::ZERO, w, 300.0);
     let i = run.orbit_index(30.0, 2.0).expect("station reached");
     assert_eq!(run.fov_fraction_from(i, 50.0), 1.0);
     assert!(run.modes.iter().all(|m| *m == GuidanceMode::StationKeeping));
     assert!(run.rms_second_half(30.0) < 0.1);
     let paper = fly(
-        &TPlusLvfg::new(30.0, OrbitDirection::Ccw),
+        &TangentLyapunov::new(30.0, OrbitDirection::Ccw),
         band_limits(),
         fig13_start(),
         DVec2::ZERO,
@@ -255,7 +255,7 @@ fn wind_13_holds_station_upwind_in_view() {
 fn wind_above_max_speed_drifts_at_the_physical_minimum() {
     for toward in [-45.0, 90.0, 180.0] {
         let w = wind(22.0, toward);
-        let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+        let plus = TangentLyapunovPlus::new(30.0, OrbitDirection::Ccw);
         let run = fly(&plus, band_limits(), fig13_start(), DVec2::ZERO, w, 400.0);
         assert!(run.modes.iter().all(|m| *m == GuidanceMode::MinimumDrift));
         for k in 100..run.ranges.len() - 1 {
@@ -282,7 +282,7 @@ fn drift_just_below_min_speed_holds_station_within_the_excursion_estimate() {
     let w = wind(13.0, -45.0);
     let drift = (w - tv).length();
     assert!(drift < 10.0 && forward_orbit_radius_bound_m(drift, &band_limits()) > 50.0);
-    let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+    let plus = TangentLyapunovPlus::new(30.0, OrbitDirection::Ccw);
     let run = fly(&plus, band_limits(), fig13_start(), tv, w, 300.0);
     assert!(run.modes.iter().all(|m| *m == GuidanceMode::StationKeeping));
     let i = run.orbit_index(30.0, 2.0).expect("station reached");
@@ -307,8 +307,8 @@ fn turn_limited_orbit_is_bounded_and_closer_than_the_adapted_circle() {
         for heading_deg in [0.0, 200.0] {
             for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
                 let target_vel = speed * DVec2::from_angle(f64::to_radians(heading_deg));
-                let plus =
-                    TlvfgPlus::new(30.0, dir).with_infeasible_orbit(InfeasibleOrbit::TurnLimited);
+                let plus = TangentLyapunovPlus::new(30.0, dir)
+                    .with_infeasible_orbit(InfeasibleOrbit::TurnLimited);
                 let run = fly(
                     &plus,
                     band_limits(),
@@ -368,7 +368,7 @@ fn receding_horizon_beats_its_start_below_min_speed() {
         for heading_deg in [0.0, 90.0, 200.0, 300.0] {
             for dir in [OrbitDirection::Ccw, OrbitDirection::Cw] {
                 let target_vel = speed * DVec2::from_angle(f64::to_radians(heading_deg));
-                let plus = TlvfgPlus::new(30.0, dir);
+                let plus = TangentLyapunovPlus::new(30.0, dir);
                 let fly_law = |law: &dyn GuidanceLaw| {
                     fly(
                         law,

@@ -4,8 +4,8 @@
 use glam::DVec2;
 use proptest::prelude::*;
 use standoff_guidance::{
-    GuidanceInput, GuidanceLaw, L1, Lvfg, Npfg, OrbitDirection, TPlusLvfg, TangentAim, TlvfgPlus,
-    Tvfg, UavLimits, UavState, solve_heading,
+    GuidanceInput, GuidanceLaw, L1, Lvfg, Npfg, OrbitDirection, TangentAim, TangentLyapunov,
+    TangentLyapunovPlus, Tvfg, UavLimits, UavState, solve_heading,
 };
 
 fn direction() -> impl Strategy<Value = OrbitDirection> {
@@ -38,9 +38,9 @@ fn laws(radius_m: f64, dir: OrbitDirection) -> [Box<dyn GuidanceLaw>; 8] {
         Box::new(Lvfg::new(radius_m, dir)),
         Box::new(Tvfg::new(radius_m, dir)),
         Box::new(Tvfg::new(radius_m, dir).with_aim(TangentAim::ChordMidpoint)),
-        Box::new(TPlusLvfg::new(radius_m, dir)),
-        Box::new(TPlusLvfg::new(radius_m, dir).with_aim(TangentAim::ChordMidpoint)),
-        Box::new(TlvfgPlus::new(radius_m, dir)),
+        Box::new(TangentLyapunov::new(radius_m, dir)),
+        Box::new(TangentLyapunov::new(radius_m, dir).with_aim(TangentAim::ChordMidpoint)),
+        Box::new(TangentLyapunovPlus::new(radius_m, dir)),
         Box::new(Npfg::new(radius_m, dir, 14.0)),
         Box::new(L1::new(radius_m, dir)),
     ]
@@ -51,7 +51,7 @@ proptest! {
     fn fields_are_unit_and_finite(p in point(1e5), r in 0.0..2e3f64, dir in direction()) {
         let lvfg = Lvfg::new(r, dir).field(p);
         prop_assert!((lvfg.length() - 1.0).abs() < 1e-12);
-        let tplus = TPlusLvfg::new(r, dir).field(p);
+        let tplus = TangentLyapunov::new(r, dir).field(p);
         prop_assert!((tplus.length() - 1.0).abs() < 1e-12);
         let tvfg = Tvfg::new(r, dir).field(p);
         if p.length() > r {

@@ -1,7 +1,7 @@
 //! Stack per command: each law's `command` needs at most [`BUDGET`] bytes of stack,
 //! measured, on its heaviest path; for `tlvfg-plus` the orbit plan and the receding
 //! horizon with its longest plan, 24 samples, which needs the budget only with its 31 KB
-//! working memory off the stack (`TlvfgPlus::command_with`; on the stack, through
+//! working memory off the stack (`TangentLyapunovPlus::command_with`; on the stack, through
 //! `GuidanceLaw::command`, at most [`SCRATCH_ON_STACK`]).
 //!
 //! Method (no `unsafe`, which the workspace forbids): a child process (this test binary,
@@ -21,7 +21,7 @@ use std::process::Command;
 use glam::DVec2;
 use standoff_guidance::{
     GuidanceInput, GuidanceLaw, HorizonScratch, InfeasibleOrbit, L1, Lvfg, Npfg, OrbitDirection,
-    TPlusLvfg, TangentAim, TlvfgPlus, Tvfg, UavLimits, UavState,
+    TangentAim, TangentLyapunov, TangentLyapunovPlus, Tvfg, UavLimits, UavState,
 };
 
 /// The stack one command may use (bytes): flight-controller tasks often have 4-16 KB.
@@ -58,8 +58,8 @@ fn case(name: &str) -> Option<Box<dyn Fn() + Send>> {
 }
 
 /// The `tlvfg-plus` law of case `name`.
-fn plus_law(name: &str) -> Option<TlvfgPlus> {
-    let plus = TlvfgPlus::new(30.0, OrbitDirection::Ccw);
+fn plus_law(name: &str) -> Option<TangentLyapunovPlus> {
+    let plus = TangentLyapunovPlus::new(30.0, OrbitDirection::Ccw);
     Some(match name {
         "plus-turn-limited" => plus.with_infeasible_orbit(InfeasibleOrbit::TurnLimited),
         "plus-adapt" => plus.with_infeasible_orbit(InfeasibleOrbit::AdaptRadius),
@@ -88,7 +88,7 @@ fn law_case(name: &str) -> Option<(Box<dyn GuidanceLaw + Send>, GuidanceInput)> 
     };
     let (out, target, calm) = (DVec2::new(120.0, 40.0), DVec2::new(5.0, 0.0), DVec2::ZERO);
     let ccw = OrbitDirection::Ccw;
-    let plus = TlvfgPlus::new(30.0, ccw);
+    let plus = TangentLyapunovPlus::new(30.0, ccw);
     // Near the circle, so the receding horizon plans; dt 0.25 s gives its longest plan.
     let near = DVec2::new(33.0, 4.0);
     // 31 m upwind-side of the target in a 13 m/s wind: the receding-horizon hold.
@@ -115,11 +115,11 @@ fn law_case(name: &str) -> Option<(Box<dyn GuidanceLaw + Send>, GuidanceInput)> 
             input(out, 0.0, target, calm, 1.0),
         ),
         "tlvfg" => (
-            Box::new(TPlusLvfg::new(30.0, ccw)),
+            Box::new(TangentLyapunov::new(30.0, ccw)),
             input(out, 0.0, target, calm, 1.0),
         ),
         "tlvfg-chord" => (
-            Box::new(TPlusLvfg::new(30.0, ccw).with_aim(TangentAim::ChordMidpoint)),
+            Box::new(TangentLyapunov::new(30.0, ccw).with_aim(TangentAim::ChordMidpoint)),
             input(out, 0.0, target, calm, 1.0),
         ),
         "npfg" => (
@@ -238,7 +238,7 @@ fn every_command_fits_in_8_kb_of_stack() {
     }
     let free = room("baseline");
     // Within BUDGET: every law's command, tlvfg-plus's with the receding horizon's
-    // working memory from the caller (`TlvfgPlus::command_with`).
+    // working memory from the caller (`TangentLyapunovPlus::command_with`).
     let within = [
         "lvfg",
         "tvfg",

@@ -92,12 +92,12 @@ impl Checker<'_> {
         let orbit_key = p.key("infeasible_orbit");
         let infeasible_orbit = match u.infeasible_orbit.as_deref() {
             None => Some(InfeasibleOrbit::default()),
-            Some(key) if law.is_some_and(|l| l != LawKind::TLvfgPlus) => {
+            Some(key) if law.is_some_and(|l| l != LawKind::TangentLyapunovPlus) => {
                 self.problem(
                     &orbit_key,
                     format!(
                         "{key:?} is for law {:?} only; remove the key or change the law",
-                        LawKind::TLvfgPlus.key()
+                        LawKind::TangentLyapunovPlus.key()
                     ),
                 );
                 None
@@ -107,13 +107,15 @@ impl Checker<'_> {
         let aim_key = p.key("tangent_aim");
         let tangent_aim = match u.tangent_aim.as_deref() {
             None => Some(TangentAim::default()),
-            Some(key) if law.is_some_and(|l| !matches!(l, LawKind::Tvfg | LawKind::TLvfg)) => {
+            Some(key)
+                if law.is_some_and(|l| !matches!(l, LawKind::Tvfg | LawKind::TangentLyapunov)) =>
+            {
                 self.problem(
                     &aim_key,
                     format!(
                         "{key:?} is for laws {:?} and {:?} only; remove the key or change the law",
                         LawKind::Tvfg.key(),
-                        LawKind::TLvfg.key()
+                        LawKind::TangentLyapunov.key()
                     ),
                 );
                 None
