@@ -235,7 +235,7 @@ fn l1_steady_state_radius() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    #![proptest_config(crate::seeded::config(64))]
 
     /// Any start, wind (up to twice the airspeed), radius and turn limit: finite, in the
     /// band and within the turn limit at every sample.

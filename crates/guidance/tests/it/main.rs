@@ -11,4 +11,5 @@ mod moving;
 mod never_worse;
 mod plus;
 mod props;
+mod seeded;
 mod stack;

@@ -37,7 +37,7 @@ fn metrics(flight: &Flight<'_>, start: UavState, fov_radius_m: f64) -> (f64, f64
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    #![proptest_config(crate::seeded::config(64))]
 
     /// Issue 18's draws: R 20-80 m, the target at rest or at 2-12 m/s, wind 0-15 m/s
     /// from any direction, turn limit 15-60 deg/s, the 10-20 m/s band with T+LVFG's
