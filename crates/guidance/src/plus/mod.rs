@@ -781,6 +781,15 @@ pub(crate) mod tests {
     }
 
     proptest! {
+    // A fixed seed: CI tests the same inputs on every run; PROPTEST_RNG_SEED explores others.
+    #![proptest_config(ProptestConfig {
+        rng_seed: match ProptestConfig::default().rng_seed {
+            proptest::test_runner::RngSeed::Random => proptest::test_runner::RngSeed::Fixed(0x0015_0015),
+            fixed => fixed,
+        },
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
     /// (P15) where it plans (within one radius outside the circle, drift below `v_min`,
     /// ordinary limits): the command is finite, in the speed band, and (turn-limited or
     /// hold) a heading the UAV reaches in one step of the plan's grid, so the planned

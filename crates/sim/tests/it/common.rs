@@ -59,3 +59,21 @@ pub fn check_block(key: &str, table: &str) {
         std::fs::write(&path, doc).unwrap();
     }
 }
+
+/// The proptest configuration of these tests: `cases` cases (or `PROPTEST_CASES`) from the
+/// fixed `seed` (or `PROPTEST_RNG_SEED`), so that CI tests the same inputs on every run,
+/// and no regression files written into the source tree.
+pub fn proptest_config(cases: u32, seed: u64) -> proptest::test_runner::Config {
+    use proptest::test_runner::{Config, RngSeed};
+    let default = Config::default();
+    let from_env = std::env::var_os("PROPTEST_CASES").is_some();
+    Config {
+        cases: if from_env { default.cases } else { cases },
+        rng_seed: match default.rng_seed {
+            RngSeed::Random => RngSeed::Fixed(seed),
+            fixed => fixed,
+        },
+        failure_persistence: None,
+        ..default
+    }
+}

@@ -184,7 +184,7 @@ fn scenario_text(seed: u64) -> String {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+    #![proptest_config(crate::common::proptest_config(96, 0x00c0_d171))]
 
     #[test]
     fn every_law_in_every_condition_stays_finite_and_within_its_limits(seed in any::<u64>()) {

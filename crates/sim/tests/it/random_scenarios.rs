@@ -8,7 +8,6 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use proptest::prelude::*;
-use proptest::test_runner::RngSeed;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use standoff_geometry::wrap_angle;
@@ -16,20 +15,6 @@ use standoff_geometry::wrap_angle;
 /// The file name scenarios are validated under: `maps/` resolves to the shipped maps.
 fn path() -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/random.toml")
-}
-
-fn config() -> ProptestConfig {
-    let default = ProptestConfig::default();
-    let from_env = std::env::var_os("PROPTEST_CASES").is_some();
-    ProptestConfig {
-        cases: if from_env { default.cases } else { 96 },
-        rng_seed: match default.rng_seed {
-            RngSeed::Random => RngSeed::Fixed(0x0005_eed5_ca1e),
-            fixed => fixed,
-        },
-        failure_persistence: None,
-        ..default
-    }
 }
 
 /// What the simulator under test accepts (laws and sections land crate by crate).
@@ -320,7 +305,7 @@ fn the_probe_finds_the_core_laws() {
 }
 
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(crate::common::proptest_config(96, 0x0005_eed5_ca1e))]
 
     #[test]
     fn random_valid_scenarios_are_finite_within_limits_and_reproducible(seed in any::<u64>()) {

@@ -100,7 +100,7 @@ fn an_obstacle_run_records_the_detours_it_follows() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 12, ..ProptestConfig::default() })]
+    #![proptest_config(crate::common::proptest_config(12, 0x005e_c04d))]
 
     /// Decimation: at most `particles_per_cloud` particles per cloud, clouds every
     /// `ceil(kept * per_cloud / budget)` samples and at the last, within the budget.

@@ -8,7 +8,6 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use proptest::prelude::*;
-use proptest::test_runner::RngSeed;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use standoff_sim::{RunResult, TeamSummary};
@@ -254,20 +253,6 @@ fn a_lossy_link_still_locks_and_a_lost_member_is_noticed_and_the_rest_respace() 
     check_block("team-link", &table);
 }
 
-fn config() -> ProptestConfig {
-    let default = ProptestConfig::default();
-    let from_env = std::env::var_os("PROPTEST_CASES").is_some();
-    ProptestConfig {
-        cases: if from_env { default.cases } else { 48 },
-        rng_seed: match default.rng_seed {
-            RngSeed::Random => RngSeed::Fixed(0x7ea4_0017),
-            fixed => fixed,
-        },
-        failure_persistence: None,
-        ..default
-    }
-}
-
 /// A random bunched team: 2-5 UAVs in an echelon 11-15 m apart 120-200 m out in any
 /// direction, headings within 20 deg of the first's, any law, coordination and neighbours,
 /// wind and target up to 5 m/s from any direction, a lossy link; 240 s.
@@ -311,7 +296,7 @@ fn random_team(seed: u64) -> String {
 }
 
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(crate::common::proptest_config(48, 0x7ea4_0017))]
 
     /// Every random bunched team runs finite, within its speed band, reproducibly; with
     /// coordination its members keep at least the separation the docs promise.
