@@ -374,14 +374,7 @@ pub(crate) fn run_loop(
         if let Some(team) = team.as_mut() {
             team.measure(t_s, &true_phases, in_view, gave_way);
             if k < sim.steps {
-                for j in 1..uavs.len() {
-                    for i in 0..j {
-                        if team.alive(i, t_s) && team.alive(j, t_s) {
-                            let (a1, b1) = (uavs[i].state.pos, uavs[j].state.pos);
-                            team.step_separation(before[i], a1, before[j], b1, dt_s);
-                        }
-                    }
-                }
+                team.step_separation(t_s, &before, uavs.iter().map(|u| u.state.pos), dt_s);
             }
         }
         if record {

@@ -125,6 +125,11 @@ impl TeamMetricsAcc {
         }
     }
 
+    /// The smallest distance between two members so far (m; infinite before any).
+    pub fn min_separation_m(&self) -> f64 {
+        self.min_sep_m
+    }
+
     /// The first time from which the team stays locked to the end, if it is locked at the
     /// end.
     pub fn lock_time_s(&self) -> Option<f64> {

@@ -31,7 +31,7 @@ use link::{Link, Report, ahead_of, behind_of};
 use metrics::{TeamLoss, TeamMetricsAcc, TeamSummary};
 use phase::{GapErrors, Shape, Situation};
 use plans::{PlanBoard, SharedPlan};
-use separation::{Member, Motion};
+use separation::{Member, Scratch};
 pub use settings::{Coordination, Destinations, LinkSettings, Neighbours, Spacing, TeamSettings};
 
 /// The random stream of the link (`Pcg64::new(seed, LINK_STREAM)`): apart from the
@@ -67,10 +67,12 @@ pub(crate) struct TeamRun {
     /// With joint destinations: the plans the members sent.
     plans: Option<PlanBoard>,
     /// Scratch: the reports of this sample, the members for the give-way rule, the
-    /// predicted motions, the true gap errors.
+    /// buffers of the give-way rule and of the step separation, the positions after a
+    /// step, the true gap errors.
     reports: Vec<Option<Report>>,
     members: Vec<Member>,
-    motions: Vec<Motion>,
+    scratch: Scratch,
+    after: Vec<DVec2>,
     errors: Vec<f64>,
     /// Lost members whose re-spacing is measured: (member, lost at).
     losses: Vec<(usize, f64)>,
@@ -105,7 +107,8 @@ impl TeamRun {
             }),
             reports: vec![None; n],
             members: Vec::with_capacity(n),
-            motions: Vec::with_capacity(n),
+            scratch: Scratch::default(),
+            after: Vec::with_capacity(n),
             errors: Vec::with_capacity(n),
             lock_after_loss: vec![None; losses.len()],
             losses,
@@ -269,7 +272,7 @@ impl TeamRun {
             wind_vel,
             dt_s,
             self.settings.min_separation_m,
-            &mut self.motions,
+            &mut self.scratch,
         )
     }
 
@@ -321,18 +324,31 @@ impl TeamRun {
         }
     }
 
-    /// The distance between two members during a step, from `a0`/`b0` to `a1`/`b1` (m).
-    pub fn step_separation(&mut self, a0: DVec2, a1: DVec2, b0: DVec2, b1: DVec2, dt_s: f64) {
-        let m = |p0: DVec2, p1: DVec2| Motion {
-            pos: p0,
-            vel: if dt_s > 0.0 {
-                (p1 - p0) / dt_s
-            } else {
-                DVec2::ZERO
-            },
-        };
-        self.acc
-            .separation(separation::closest_approach_m(m(a0, a1), m(b0, b1), dt_s));
+    /// The separation of the step from `t_s`: member `i` flew in a straight line from
+    /// `before[i]` to `after` (its `i`-th item) over `dt_s`; the smallest distance between two
+    /// members still flying at `t_s` enters `min_separation_m` (exactly: see
+    /// [`separation::min_step_distance_m`]).
+    pub fn step_separation(
+        &mut self,
+        t_s: f64,
+        before: &[DVec2],
+        after: impl Iterator<Item = DVec2>,
+        dt_s: f64,
+    ) {
+        self.after.clear();
+        self.after.extend(after);
+        let lost_at_s = &self.lost_at_s;
+        let flies = |i: usize| lost_at_s[i].is_none_or(|l| t_s < l);
+        if let Some(d) = separation::min_step_distance_m(
+            before,
+            &self.after,
+            flies,
+            dt_s,
+            self.acc.min_separation_m(),
+            &mut self.scratch,
+        ) {
+            self.acc.separation(d);
+        }
     }
 
     /// The team's summary.

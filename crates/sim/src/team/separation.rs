@@ -76,31 +76,124 @@ pub(crate) fn predicted(
     }
 }
 
+/// Slack on a reach that prunes pairs: a relative part and an absolute one (m), far above
+/// the rounding of the distances it bounds, so a pruned pair is farther than the reach in
+/// floating point too.
+fn with_slack(reach_m: f64) -> f64 {
+    reach_m + 1e-9 * reach_m.abs() + 1e-6
+}
+
+/// `order` (a permutation of `0..key.len()`, or anything else, which is reset) sorted by
+/// `key` with [`f64::total_cmp`], ties by index. An insertion sort: members move little
+/// between samples, so the order of the last sample is nearly sorted and this is O(n)
+/// then.
+fn sort_by_key(order: &mut Vec<usize>, key: &[f64]) {
+    let n = key.len();
+    if order.len() != n {
+        order.clear();
+        order.extend(0..n);
+    }
+    let before = |a: usize, b: usize| key[a].total_cmp(&key[b]).then(a.cmp(&b)).is_lt();
+    for k in 1..n {
+        let i = order[k];
+        let mut m = k;
+        while m > 0 && before(i, order[m - 1]) {
+            order[m] = order[m - 1];
+            m -= 1;
+        }
+        order[m] = i;
+    }
+}
+
+/// Reusable buffers of the give-way rule and of the step separation (nothing is allocated
+/// per sample once they have grown to the team's size).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Scratch {
+    /// The final motion of each member decided so far (scenario order).
+    motions: Vec<Motion>,
+    /// Each member's position along x (m), and the members in the order of it.
+    xs: Vec<f64>,
+    order: Vec<usize>,
+    /// Where each member is in `order`.
+    rank: Vec<usize>,
+    /// The step separation's x-intervals: from, to (m), and the members in order of `from`.
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    step_order: Vec<usize>,
+}
+
 /// Applies the give-way rule to `cmds` (one per member, in scenario order) and returns how
 /// many members gave way. Members that no longer fly are ignored.
+///
+/// O(n) per sample for members spread out (not O(n^2)): a member is compared only with
+/// the members before it whose position along x is within reach, the distance that the
+/// two can close over the look-ahead plus the kept distance (members sorted by x, the
+/// order kept from sample to sample). Pairs out of reach are farther apart than the kept
+/// distance over the whole look-ahead, so the decisions are those of the comparison with
+/// every member before: every clearance below the kept distance is the exact minimum.
 pub(crate) fn give_way(
     members: &[Member],
     cmds: &mut [GuidanceCommand],
     wind_vel: DVec2,
     dt_s: f64,
     min_separation_m: f64,
-    motions: &mut Vec<Motion>,
+    scratch: &mut Scratch,
 ) -> usize {
     let horizon_s = LOOK_AHEAD_S.max(dt_s);
     let keep_m = min_separation_m + BUFFER_M;
     let mut gave_way = 0;
+    let Scratch {
+        motions,
+        xs,
+        order,
+        rank,
+        ..
+    } = scratch;
     motions.clear();
+    xs.clear();
+    xs.extend(members.iter().map(|m| m.state.pos.x));
+    sort_by_key(order, xs);
+    rank.resize(members.len(), 0);
+    for (k, &i) in order.iter().enumerate() {
+        rank[i] = k;
+    }
+    // The fastest airspeed over the ground's wind of the members decided so far (m/s):
+    // two motions close at most at the sum of their two.
+    let mut fastest_before = 0.0f64;
+    let airspeed = |m: Motion| (m.vel - wind_vel).length();
     for (i, m) in members.iter().enumerate() {
-        let mine = predicted(m.state, &cmds[i], &m.limits, wind_vel, dt_s);
+        // The smallest distance of `motion` (member `i`'s) to the members before it still
+        // flying, over `[0, horizon]`; exact when below `keep_m`, else at least `keep_m`
+        // (infinite when none is in reach).
         let clearance = |motion: Motion, before: &[Motion], horizon_s: f64| {
-            before
-                .iter()
-                .zip(members)
-                .filter(|(_, o)| o.alive)
-                .map(|(o, _)| closest_approach_m(motion, *o, horizon_s))
-                .fold(f64::INFINITY, f64::min)
+            let reach =
+                with_slack(keep_m + LOOK_AHEAD_S.max(dt_s) * (airspeed(motion) + fastest_before));
+            let p = motion.pos;
+            let mut c = f64::INFINITY;
+            let mut near = |j: usize| {
+                if j < i && members[j].alive && (members[j].state.pos.y - p.y).abs() <= reach {
+                    c = c.min(closest_approach_m(motion, before[j], horizon_s));
+                }
+            };
+            for &j in order[..rank[i]].iter().rev() {
+                if p.x - xs[j] > reach {
+                    break;
+                }
+                near(j);
+            }
+            for &j in &order[rank[i] + 1..] {
+                if xs[j] - p.x > reach {
+                    break;
+                }
+                near(j);
+            }
+            c
         };
+        let mine = predicted(m.state, &cmds[i], &m.limits, wind_vel, dt_s);
         if !m.alive || clearance(mine, motions, horizon_s) >= keep_m {
+            if m.alive {
+                fastest_before = fastest_before.max(airspeed(mine));
+            }
             motions.push(mine);
             continue;
         }
@@ -144,11 +237,74 @@ pub(crate) fn give_way(
         }
         if let Some((_, cand, motion)) = best {
             cmds[i] = cand;
+            fastest_before = fastest_before.max(airspeed(motion));
             motions.push(motion);
             gave_way += 1;
         }
     }
     gave_way
+}
+
+/// The smallest distance between two members flying during one step of `dt_s`, member `i`
+/// from `before[i]` to `after[i]` in a straight line, over the pairs of members for which
+/// `flies` holds; `None` when it is not below `below_m` (or no pair is finite).
+///
+/// Exact (the minimum over every pair, not an estimate): a sweep over the members sorted by
+/// where their steps start along x (the order kept from step to step), which stops for a
+/// member at the first one whose step lies farther along x than the smallest distance
+/// found so far (or `below_m`), and skips pairs as far apart along y. Members whose
+/// positions are not finite are left out (their distances are not finite either).
+pub(crate) fn min_step_distance_m(
+    before: &[DVec2],
+    after: &[DVec2],
+    flies: impl Fn(usize) -> bool,
+    dt_s: f64,
+    below_m: f64,
+    scratch: &mut Scratch,
+) -> Option<f64> {
+    let Scratch {
+        lo, hi, step_order, ..
+    } = scratch;
+    lo.clear();
+    hi.clear();
+    for (a, b) in before.iter().zip(after) {
+        lo.push(a.x.min(b.x));
+        hi.push(a.x.max(b.x));
+    }
+    sort_by_key(step_order, lo);
+    let motion = |i: usize| Motion {
+        pos: before[i],
+        vel: if dt_s > 0.0 {
+            (after[i] - before[i]) / dt_s
+        } else {
+            DVec2::ZERO
+        },
+    };
+    let usable = |i: usize| flies(i) && before[i].is_finite() && after[i].is_finite();
+    let mut best = below_m;
+    let mut found = None;
+    for (k, &i) in step_order.iter().enumerate() {
+        if !usable(i) {
+            continue;
+        }
+        let (y_lo, y_hi) = (before[i].y.min(after[i].y), before[i].y.max(after[i].y));
+        for &j in &step_order[k + 1..] {
+            // Sorted by `lo`: every later member starts farther along x.
+            if lo[j] - hi[i] > with_slack(best) {
+                break;
+            }
+            let y_gap = (before[j].y.min(after[j].y) - y_hi).max(y_lo - before[j].y.max(after[j].y));
+            if y_gap > with_slack(best) || !usable(j) {
+                continue;
+            }
+            let d = closest_approach_m(motion(i), motion(j), dt_s);
+            if d.is_finite() && d < best {
+                best = d;
+                found = Some(d);
+            }
+        }
+    }
+    found
 }
 
 #[cfg(test)]
@@ -200,7 +356,7 @@ mod tests {
         ];
         let straight = |heading_rad| GuidanceCommand::new(heading_rad, 14.0);
         let mut cmds = [straight(0.0), straight(std::f64::consts::PI)];
-        let mut scratch = Vec::new();
+        let mut scratch = Scratch::default();
         let n = give_way(&members, &mut cmds, DVec2::ZERO, 1.0, 10.0, &mut scratch);
         assert_eq!(n, 1);
         assert_eq!(cmds[0], straight(0.0), "the first keeps its command");
