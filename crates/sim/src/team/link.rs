@@ -68,9 +68,9 @@ pub(crate) struct LinkCounts {
 /// One member's side of the link.
 #[derive(Debug, Clone)]
 struct Member {
-    /// Copies on their way to this member: arrival time, sender, report (arrival order:
-    /// the latency is fixed).
-    inbox: VecDeque<(f64, usize, Report)>,
+    /// Copies on their way to this member: the batch they were sent in (its sequence
+    /// number) and the sender, in the order sent (arrival order: the latency is fixed).
+    inbox: VecDeque<(u64, usize)>,
     /// The newest report of each member (indexed by sender).
     last: Vec<Option<Report>>,
     /// Members this one knows to be lost (bit per member).
@@ -81,6 +81,16 @@ struct Member {
     listens: Vec<usize>,
 }
 
+/// The reports sent at one sample, broadcast once: every copy of them arrives at the same
+/// time (the latency is fixed), so listeners' inboxes hold indices into it.
+#[derive(Debug, Clone)]
+struct Batch {
+    /// When its copies arrive (s).
+    arrival_s: f64,
+    /// The report of each member that sent (indexed by sender).
+    reports: Vec<Option<Report>>,
+}
+
 /// The link of a team of `n <= 64` members.
 #[derive(Debug, Clone)]
 pub(crate) struct Link {
@@ -88,8 +98,11 @@ pub(crate) struct Link {
     neighbours: Neighbours,
     rng: Pcg64,
     members: Vec<Member>,
-    /// Which members send at this sample (scratch).
-    sending: Vec<Option<Report>>,
+    /// Batches on their way, oldest first; the first has sequence number `first_batch`.
+    batches: VecDeque<Batch>,
+    first_batch: u64,
+    /// Batches delivered, kept for reuse (no allocation per sample once the link runs).
+    spare: Vec<Batch>,
     counts: LinkCounts,
     /// When some member first dropped each member (s).
     noticed_s: Vec<Option<f64>>,
@@ -114,7 +127,9 @@ impl Link {
             neighbours,
             rng,
             members,
-            sending: vec![None; n],
+            batches: VecDeque::new(),
+            first_batch: 0,
+            spare: Vec::new(),
             counts: LinkCounts::default(),
             noticed_s: vec![None; n],
             looks: Vec::new(),
@@ -123,57 +138,84 @@ impl Link {
 
     /// One sample at `t_s`: members whose `reports[i]` is `Some` (still flying) send if their
     /// period is up, copies are lost or queued, copies due by now arrive, and silent
-    /// neighbours are dropped. `reports[i] = None` marks a member that no longer flies.
+    /// neighbours are dropped. `reports[i] = None` marks a member that no longer flies, for
+    /// good: what is on its way to it is dropped.
+    ///
+    /// O(n) with [`Neighbours::Ring`]: each report is stored once per sample (a batch) and
+    /// each copy is a sender's index in its listener's inbox.
     pub fn exchange(&mut self, t_s: f64, reports: &[Option<Report>]) {
         let n = self.members.len();
+        let flies = |i: usize| reports.get(i).is_some_and(Option::is_some);
+        let mut batch = self.spare.pop().unwrap_or_else(|| Batch {
+            arrival_s: 0.0,
+            reports: Vec::with_capacity(n),
+        });
+        batch.arrival_s = t_s + self.settings.latency_s;
+        batch.reports.clear();
+        let mut any = false;
         for (i, m) in self.members.iter_mut().enumerate() {
-            self.sending[i] = None;
-            if let Some(mut r) = reports.get(i).copied().flatten()
+            let mut sent = None;
+            if let Some(Some(r)) = reports.get(i)
                 && t_s + TIME_EPS_S >= m.next_send_s
             {
-                r.lost = m.lost;
-                self.sending[i] = Some(r);
+                sent = Some(Report { lost: m.lost, ..*r });
+                any = true;
                 while m.next_send_s <= t_s + TIME_EPS_S {
                     m.next_send_s += self.settings.message_period_s;
                 }
             }
+            batch.reports.push(sent);
         }
-        let arrival_s = t_s + self.settings.latency_s;
+        let seq = self.first_batch + self.batches.len() as u64;
         for (r, m) in self.members.iter_mut().enumerate() {
-            if reports.get(r).copied().flatten().is_none() {
+            if !flies(r) {
+                m.inbox.clear();
+                continue;
+            }
+            if !any {
                 continue;
             }
             for &s in &m.listens {
-                let Some(report) = self.sending[s] else {
+                if batch.reports[s].is_none() {
                     continue;
-                };
+                }
                 self.counts.sent += 1;
                 let p = self.settings.loss_probability;
                 if p > 0.0 && self.rng.random::<f64>() < p {
                     self.counts.lost += 1;
                     continue;
                 }
-                m.inbox.push_back((arrival_s, s, report));
+                m.inbox.push_back((seq, s));
             }
+        }
+        if any {
+            self.batches.push_back(batch);
+        } else {
+            self.spare.push(batch);
         }
         let late_after_s = self.settings.message_period_s;
         self.looks.clear();
-        for r in 0..n {
-            if reports.get(r).copied().flatten().is_none() {
+        let (first_batch, batches) = (self.first_batch, &self.batches);
+        for (r, m) in self.members.iter_mut().enumerate() {
+            if !flies(r) {
                 continue;
             }
-            let m = &mut self.members[r];
             let mut lost = m.lost;
-            while let Some(&(arrive, s, report)) = m.inbox.front() {
+            while let Some(&(seq, s)) = m.inbox.front() {
+                let batch = &batches[(seq - first_batch) as usize];
+                let arrive = batch.arrival_s;
                 if arrive > t_s + TIME_EPS_S {
                     break;
                 }
                 m.inbox.pop_front();
+                let Some(report) = batch.reports[s].as_ref() else {
+                    continue;
+                };
                 if arrive - report.t_s > late_after_s + TIME_EPS_S {
                     self.counts.late += 1;
                 }
-                if m.last[s].is_none_or(|old| old.t_s < report.t_s) {
-                    m.last[s] = Some(report);
+                if m.last[s].as_ref().is_none_or(|old| old.t_s < report.t_s) {
+                    m.last[s] = Some(*report);
                     if let Some(look) = report.look {
                         self.looks.push((r, look));
                     }
@@ -182,7 +224,7 @@ impl Link {
             }
             // Silence: a listened neighbour with no report newer than the timeout.
             for &s in &m.listens {
-                let heard_s = m.last[s].map_or(0.0, |rep| rep.t_s);
+                let heard_s = m.last[s].as_ref().map_or(0.0, |rep| rep.t_s);
                 if t_s - heard_s > self.settings.timeout_s + TIME_EPS_S {
                     lost |= 1 << s;
                 }
@@ -197,6 +239,17 @@ impl Link {
                 m.lost = lost;
                 m.listens = listens(r, n, lost, self.neighbours);
             }
+        }
+        // Every member still flying has taken what arrived by now: those batches are done.
+        while self
+            .batches
+            .front()
+            .is_some_and(|b| b.arrival_s <= t_s + TIME_EPS_S)
+        {
+            if let Some(b) = self.batches.pop_front() {
+                self.spare.push(b);
+            }
+            self.first_batch += 1;
         }
     }
 

@@ -293,7 +293,8 @@ pub(crate) fn min_step_distance_m(
             if lo[j] - hi[i] > with_slack(best) {
                 break;
             }
-            let y_gap = (before[j].y.min(after[j].y) - y_hi).max(y_lo - before[j].y.max(after[j].y));
+            let y_gap =
+                (before[j].y.min(after[j].y) - y_hi).max(y_lo - before[j].y.max(after[j].y));
             if y_gap > with_slack(best) || !usable(j) {
                 continue;
             }
@@ -373,5 +374,162 @@ mod tests {
             give_way(&gone, &mut cmds, DVec2::ZERO, 1.0, 10.0, &mut scratch),
             0
         );
+    }
+
+    /// The give-way rule as first written: every member against every member before it.
+    fn give_way_all_pairs(
+        members: &[Member],
+        cmds: &mut [GuidanceCommand],
+        wind_vel: DVec2,
+        dt_s: f64,
+        min_separation_m: f64,
+    ) -> usize {
+        let horizon_s = LOOK_AHEAD_S.max(dt_s);
+        let keep_m = min_separation_m + BUFFER_M;
+        let mut gave_way = 0;
+        let mut motions: Vec<Motion> = Vec::new();
+        for (i, m) in members.iter().enumerate() {
+            let mine = predicted(m.state, &cmds[i], &m.limits, wind_vel, dt_s);
+            let clearance = |motion: Motion, before: &[Motion], horizon_s: f64| {
+                before
+                    .iter()
+                    .zip(members)
+                    .filter(|(_, o)| o.alive)
+                    .map(|(o, _)| closest_approach_m(motion, *o, horizon_s))
+                    .fold(f64::INFINITY, f64::min)
+            };
+            if !m.alive || clearance(mine, &motions, horizon_s) >= keep_m {
+                motions.push(mine);
+                continue;
+            }
+            let cmd = cmds[i];
+            let w = m
+                .limits
+                .turn_rate_limit_rad_s(m.limits.clamp_speed(cmd.speed_m_s))
+                * dt_s;
+            let h = m.state.heading_rad;
+            let headings = [cmd.heading_rad, h, h + 0.5 * w, h - 0.5 * w, h + w, h - w];
+            let speeds = [
+                cmd.speed_m_s,
+                m.limits.speed_min_m_s,
+                m.limits.speed_max_m_s,
+            ];
+            let mut best: Option<(f64, GuidanceCommand, Motion)> = None;
+            for (hi, &heading) in headings.iter().enumerate() {
+                for (si, &speed) in speeds.iter().enumerate() {
+                    let cand = GuidanceCommand {
+                        heading_rad: wrap_angle(heading),
+                        speed_m_s: speed,
+                        ..cmd
+                    };
+                    let motion = predicted(m.state, &cand, &m.limits, wind_vel, dt_s);
+                    let (c_step, c_ahead) = (
+                        clearance(motion, &motions, dt_s),
+                        clearance(motion, &motions, horizon_s),
+                    );
+                    let score = if c_ahead >= keep_m {
+                        (hi * speeds.len() + si) as f64
+                    } else if c_step >= keep_m {
+                        1e9 - c_ahead.min(1e8)
+                    } else {
+                        3e9 - c_step.min(1e8)
+                    };
+                    if best.is_none_or(|(s, _, _)| score < s) {
+                        best = Some((score, cand, motion));
+                    }
+                }
+            }
+            if let Some((_, cand, motion)) = best {
+                cmds[i] = cand;
+                motions.push(motion);
+                gave_way += 1;
+            }
+        }
+        gave_way
+    }
+
+    /// `n` members with their commands, from `seed`: within a `box_m` square, so that
+    /// many pairs are within reach; a few no longer fly.
+    fn random_members(seed: u64, n: usize, box_m: f64) -> (Vec<Member>, Vec<GuidanceCommand>) {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
+        let l = limits();
+        let members: Vec<Member> = (0..n)
+            .map(|_| Member {
+                state: UavState::new(
+                    DVec2::new(rng.random_range(0.0..box_m), rng.random_range(0.0..box_m)),
+                    rng.random_range(-3.2..3.2),
+                    rng.random_range(10.0..20.0),
+                ),
+                limits: l,
+                alive: rng.random::<f64>() > 0.1,
+            })
+            .collect();
+        let cmds = (0..n)
+            .map(|_| GuidanceCommand {
+                heading_rad: rng.random_range(-3.2..3.2),
+                speed_m_s: rng.random_range(8.0..22.0),
+                feasible: true,
+                mode: Default::default(),
+            })
+            .collect();
+        (members, cmds)
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::test_runner::Config::with_cases(64))]
+
+        /// The swept give-way rule decides as the comparison with every member before does,
+        /// bit for bit, also with its order kept from an earlier sample.
+        #[test]
+        fn give_way_in_reach_decides_as_all_pairs(
+            seed in proptest::prelude::any::<u64>(),
+            n in 2usize..48,
+            box_m in 20.0f64..600.0,
+            wind in -8.0f64..8.0,
+        ) {
+            let (members, cmds) = random_members(seed, n, box_m);
+            let wind_vel = DVec2::new(wind, 0.5 * wind);
+            let mut scratch = Scratch::default();
+            // An earlier sample leaves an order behind (members moved since).
+            let (earlier, mut c0) = random_members(seed ^ 1, n, box_m);
+            give_way(&earlier, &mut c0, wind_vel, 1.0, 10.0, &mut scratch);
+            let (mut fast, mut slow) = (cmds.clone(), cmds);
+            let a = give_way(&members, &mut fast, wind_vel, 1.0, 10.0, &mut scratch);
+            let b = give_way_all_pairs(&members, &mut slow, wind_vel, 1.0, 10.0);
+            proptest::prop_assert_eq!(a, b);
+            proptest::prop_assert_eq!(fast, slow);
+        }
+
+        /// The step separation is the minimum over every pair, bit for bit, whenever it is
+        /// below the bound.
+        #[test]
+        fn step_separation_is_the_minimum_over_every_pair(
+            seed in proptest::prelude::any::<u64>(),
+            n in 2usize..48,
+            box_m in 20.0f64..600.0,
+            below in proptest::option::of(1.0f64..80.0),
+        ) {
+            use rand::{Rng, SeedableRng};
+            let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
+            let mut p = || DVec2::new(rng.random_range(0.0..box_m), rng.random_range(0.0..box_m));
+            let before: Vec<DVec2> = (0..n).map(|_| p()).collect();
+            let after: Vec<DVec2> = before.iter().map(|&b| b + 0.05 * (p() - b)).collect();
+            let flies = |i: usize| i % 7 != 3;
+            let below_m = below.unwrap_or(f64::INFINITY);
+            let dt_s = 1.0;
+            let m = |i: usize| Motion { pos: before[i], vel: (after[i] - before[i]) / dt_s };
+            let mut all = f64::INFINITY;
+            for j in 1..n {
+                for i in 0..j {
+                    if flies(i) && flies(j) {
+                        all = all.min(closest_approach_m(m(i), m(j), dt_s));
+                    }
+                }
+            }
+            let mut scratch = Scratch::default();
+            let swept = min_step_distance_m(&before, &after, flies, dt_s, below_m, &mut scratch);
+            proptest::prop_assert_eq!(swept, (all < below_m).then_some(all));
+        }
     }
 }
