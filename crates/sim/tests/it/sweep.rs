@@ -1,9 +1,9 @@
-//! Monte Carlo sweeps: grid order, thread-count independence, shards merged byte for byte,
-//! stats against the runs, and the messages for bad `[sweep]` tables.
+//! Monte Carlo sweeps: grid order, thread-count independence (a team with link loss too),
+//! shards merged byte for byte, stats against the runs, and the messages for bad `[sweep]` tables.
 
 use std::path::Path;
 
-use standoff_sim::sweep::{Shard, SweepError, SweepResults, merge_shards, plan_sweep, run_sweep};
+use standoff_sim::sweep::{Shard, SweepError, merge_shards, plan_sweep, run_sweep};
 
 /// Two UAVs, a moving target with noise (seeds matter), a 3 x 2 grid and 4 seeds.
 const SWEEP: &str = r#"name = "campaign"
@@ -48,7 +48,7 @@ fn plan(text: &str) -> Result<standoff_sim::sweep::SweepPlan, SweepError> {
     plan_sweep(text, Path::new("scenarios/campaign.toml"))
 }
 
-fn in_pool(threads: usize, f: impl FnOnce() -> SweepResults + Send) -> SweepResults {
+fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -176,6 +176,68 @@ fn row_order_and_bytes_do_not_depend_on_the_thread_count() {
     assert_eq!(one.runs_csv(), two.runs_csv());
     assert_eq!(one.stats_csv(), two.stats_csv());
     assert_eq!(one.manifest_json(), two.manifest_json());
+}
+
+/// A team sweep with link loss (issue 17): the shipped lossy team (5 UAVs, 30 % loss, 1 s
+/// latency) over 2 loss probabilities and 3 seeds, shortened to 150 s. On 1 and on 2
+/// threads: the sweep's tables, and each run's summary (with its team object: messages
+/// sent, lost and late, the lock time, the separation) and trajectory, byte for byte.
+#[test]
+fn a_team_sweep_with_link_loss_is_byte_identical_on_one_and_two_threads() {
+    use rayon::prelude::*;
+    let path = crate::common::root().join("scenarios/team5-lossy-phase.toml");
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("duration_s = 600.0", "duration_s = 150.0")
+        + "\n[sweep]\nseeds = 3\n\"team.loss_probability\" = [0.3, 0.6]\n";
+    let p = plan_sweep(&text, &path).unwrap();
+    assert_eq!(p.total_runs(), 6);
+    let runs = |threads| {
+        let sweep = in_pool(threads, || run_sweep(&p, Shard::WHOLE, &|| {}));
+        let outputs: Vec<(String, String)> = in_pool(threads, || {
+            (0..p.total_runs())
+                .into_par_iter()
+                .map(|r| {
+                    let result = standoff_sim::run(&p.scenario_of_run(r).unwrap());
+                    (
+                        standoff_sim::summary_json(&result),
+                        standoff_sim::trajectory_csv(&result),
+                    )
+                })
+                .collect()
+        });
+        (sweep, outputs)
+    };
+    let (sweep_1, one) = runs(1);
+    let (sweep_2, two) = runs(2);
+    assert_eq!(sweep_1.runs_csv(), sweep_2.runs_csv());
+    assert_eq!(sweep_1.stats_csv(), sweep_2.stats_csv());
+    assert_eq!(sweep_1.manifest_json(), sweep_2.manifest_json());
+    for (r, (a, b)) in one.iter().zip(&two).enumerate() {
+        assert!(a.0 == b.0, "run {r}: summary.json differs, 1 vs 2 threads");
+        assert!(
+            a.1 == b.1,
+            "run {r}: trajectory.csv differs, 1 vs 2 threads"
+        );
+    }
+    // The runs differ (the seed and the loss reach the link), and copies were lost.
+    let lost = |json: &str| {
+        let at = json.find("\"messages_lost\": ").expect("a team summary") + 17;
+        json[at..]
+            .split(',')
+            .next()
+            .unwrap()
+            .trim()
+            .parse::<u64>()
+            .unwrap()
+    };
+    let lost: Vec<u64> = one.iter().map(|o| lost(&o.0)).collect();
+    assert!(lost.iter().all(|&l| l > 0), "{lost:?}");
+    assert!(
+        lost[3..].iter().sum::<u64>() > lost[..3].iter().sum::<u64>(),
+        "{lost:?}"
+    );
+    assert_ne!(one[0].1, one[1].1, "another seed, another run");
 }
 
 #[test]
