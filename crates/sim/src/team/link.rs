@@ -259,12 +259,12 @@ impl Link {
     }
 
     /// The newest report `i` has of `j`, unless `i` knows `j` to be lost.
-    pub fn report(&self, i: usize, j: usize) -> Option<Report> {
+    pub fn report(&self, i: usize, j: usize) -> Option<&Report> {
         let m = &self.members[i];
         if m.lost & (1 << j) != 0 {
             return None;
         }
-        m.last[j]
+        m.last[j].as_ref()
     }
 
     /// Whom member `i` listens to now.
@@ -369,7 +369,7 @@ mod tests {
         link.exchange(0.0, &[report(0.0, 0.0), report(0.0, 1.0)]);
         assert_eq!(link.report(0, 1), None);
         link.exchange(1.0, &[report(1.0, 0.1), report(1.0, 1.1)]);
-        let r = link.report(0, 1).unwrap();
+        let r = *link.report(0, 1).unwrap();
         assert_eq!(r.t_s, 0.0);
         approx::assert_relative_eq!(r.phase_at(1.0), 1.1, epsilon = 1e-12);
         assert_eq!(

@@ -293,9 +293,10 @@ impl TeamRun {
                 errors.extend(
                     (0..self.n)
                         .filter(|&i| lost & (1 << i) == 0)
-                        .map(|i| true_phase_rad[i].rem_euclid(TAU)),
+                        .map(|i| phase::rem_tau(true_phase_rad[i])),
                 );
-                errors.sort_by(f64::total_cmp);
+                // Equal under `total_cmp` is equal bit for bit: an unstable sort gives the same.
+                errors.sort_unstable_by(f64::total_cmp);
                 let first = errors[0];
                 for k in 0..flying {
                     let next = if k + 1 < flying {

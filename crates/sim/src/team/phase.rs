@@ -27,9 +27,21 @@ pub(crate) fn phase_rate_rad_s(rel_pos: DVec2, rel_vel: DVec2, sign: f64) -> f64
     }
 }
 
+/// `x.rem_euclid(2 pi)`, bit for bit, without its `fmod` when `|x| < 2 pi` (phases and their
+/// differences nearly always are): there `x % 2 pi` is `x` exactly.
+pub(crate) fn rem_tau(x: f64) -> f64 {
+    if (0.0..TAU).contains(&x) {
+        x
+    } else if x < 0.0 && x > -TAU {
+        x + TAU
+    } else {
+        x.rem_euclid(TAU)
+    }
+}
+
 /// The gap from a member at phase `behind_rad` forward to one at `ahead_rad`, in `[0, 2 pi)`.
 pub(crate) fn gap_rad(ahead_rad: f64, behind_rad: f64) -> f64 {
-    let g = (ahead_rad - behind_rad).rem_euclid(TAU);
+    let g = rem_tau(ahead_rad - behind_rad);
     if g.is_finite() { g } else { 0.0 }
 }
 
@@ -365,5 +377,20 @@ mod tests {
         assert_relative_eq!(shape.radius_m, 56.0, epsilon = 1e-12);
         assert_eq!(shape.airspeed_m_s, None);
         assert_eq!(dcf(&s, GapErrors::default(), 10.0).radius_m, 60.0);
+    }
+
+    #[test]
+    fn rem_tau_is_rem_euclid_bit_for_bit() {
+        let mut x = -20.0f64;
+        while x < 20.0 {
+            for v in [x, -x, x.next_up(), x.next_down()] {
+                assert_eq!(rem_tau(v).to_bits(), v.rem_euclid(TAU).to_bits(), "{v}");
+            }
+            x += 0.01;
+        }
+        for v in [0.0, -0.0, TAU, -TAU, PI, -PI, 1e-300, -1e-300, f64::INFINITY, 1e300] {
+            assert_eq!(rem_tau(v).to_bits(), v.rem_euclid(TAU).to_bits(), "{v}");
+        }
+        assert!(rem_tau(f64::NAN).is_nan());
     }
 }

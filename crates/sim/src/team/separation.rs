@@ -105,21 +105,42 @@ fn sort_by_key(order: &mut Vec<usize>, key: &[f64]) {
     }
 }
 
+/// One member in the give-way rule's sweep: its position and index.
+#[derive(Debug, Clone, Copy)]
+struct Placed {
+    x: f64,
+    y: f64,
+    i: usize,
+}
+
+/// One member's step in the step separation's sweep: its extent along x and y (m) and its
+/// motion.
+#[derive(Debug, Clone, Copy)]
+struct Swept {
+    x_lo: f64,
+    x_hi: f64,
+    y_lo: f64,
+    y_hi: f64,
+    motion: Motion,
+}
+
 /// Reusable buffers of the give-way rule and of the step separation (nothing is allocated
 /// per sample once they have grown to the team's size).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Scratch {
     /// The final motion of each member decided so far (scenario order).
     motions: Vec<Motion>,
-    /// Each member's position along x (m), and the members in the order of it.
+    /// Each member's position along x (m), the members in the order of it (kept from
+    /// sample to sample), those flying in that order, and where each is in it.
     xs: Vec<f64>,
     order: Vec<usize>,
-    /// Where each member is in `order`.
+    placed: Vec<Placed>,
     rank: Vec<usize>,
-    /// The step separation's x-intervals: from, to (m), and the members in order of `from`.
+    /// The step separation's: where each member's step starts along x (m), the members in
+    /// that order (kept from step to step), and the steps of those flying in that order.
     lo: Vec<f64>,
-    hi: Vec<f64>,
     step_order: Vec<usize>,
+    swept: Vec<Swept>,
 }
 
 /// Applies the give-way rule to `cmds` (one per member, in scenario order) and returns how
@@ -146,6 +167,7 @@ pub(crate) fn give_way(
         motions,
         xs,
         order,
+        placed,
         rank,
         ..
     } = scratch;
@@ -153,39 +175,42 @@ pub(crate) fn give_way(
     xs.clear();
     xs.extend(members.iter().map(|m| m.state.pos.x));
     sort_by_key(order, xs);
+    placed.clear();
     rank.resize(members.len(), 0);
-    for (k, &i) in order.iter().enumerate() {
-        rank[i] = k;
+    for &i in order.iter().filter(|&&i| members[i].alive) {
+        rank[i] = placed.len();
+        let p = members[i].state.pos;
+        placed.push(Placed { x: p.x, y: p.y, i });
     }
     // The fastest airspeed over the ground's wind of the members decided so far (m/s):
     // two motions close at most at the sum of their two.
     let mut fastest_before = 0.0f64;
     let airspeed = |m: Motion| (m.vel - wind_vel).length();
     for (i, m) in members.iter().enumerate() {
-        // The smallest distance of `motion` (member `i`'s) to the members before it still
-        // flying, over `[0, horizon]`; exact when below `keep_m`, else at least `keep_m`
-        // (infinite when none is in reach).
+        // The smallest distance of `motion` (member `i`'s, flying) to the members before it
+        // still flying, over `[0, horizon]`; exact when below `keep_m`, else at least
+        // `keep_m` (infinite when none is in reach).
         let clearance = |motion: Motion, before: &[Motion], horizon_s: f64| {
             let reach =
                 with_slack(keep_m + LOOK_AHEAD_S.max(dt_s) * (airspeed(motion) + fastest_before));
-            let p = motion.pos;
+            let (x, y) = (motion.pos.x, motion.pos.y);
             let mut c = f64::INFINITY;
-            let mut near = |j: usize| {
-                if j < i && members[j].alive && (members[j].state.pos.y - p.y).abs() <= reach {
-                    c = c.min(closest_approach_m(motion, before[j], horizon_s));
+            let mut near = |o: &Placed| {
+                if o.i < i && (o.y - y).abs() <= reach {
+                    c = c.min(closest_approach_m(motion, before[o.i], horizon_s));
                 }
             };
-            for &j in order[..rank[i]].iter().rev() {
-                if p.x - xs[j] > reach {
+            for o in placed[..rank[i]].iter().rev() {
+                if x - o.x > reach {
                     break;
                 }
-                near(j);
+                near(o);
             }
-            for &j in &order[rank[i] + 1..] {
-                if xs[j] - p.x > reach {
+            for o in &placed[rank[i] + 1..] {
+                if o.x - x > reach {
                     break;
                 }
-                near(j);
+                near(o);
             }
             c
         };
@@ -263,44 +288,50 @@ pub(crate) fn min_step_distance_m(
     scratch: &mut Scratch,
 ) -> Option<f64> {
     let Scratch {
-        lo, hi, step_order, ..
+        lo,
+        step_order,
+        swept,
+        ..
     } = scratch;
     lo.clear();
-    hi.clear();
-    for (a, b) in before.iter().zip(after) {
-        lo.push(a.x.min(b.x));
-        hi.push(a.x.max(b.x));
-    }
+    lo.extend(before.iter().zip(after).map(|(a, b)| a.x.min(b.x)));
     sort_by_key(step_order, lo);
-    let motion = |i: usize| Motion {
-        pos: before[i],
-        vel: if dt_s > 0.0 {
-            (after[i] - before[i]) / dt_s
-        } else {
-            DVec2::ZERO
-        },
-    };
-    let usable = |i: usize| flies(i) && before[i].is_finite() && after[i].is_finite();
-    let mut best = below_m;
-    let mut found = None;
-    for (k, &i) in step_order.iter().enumerate() {
-        if !usable(i) {
-            continue;
+    swept.clear();
+    for &i in step_order.iter() {
+        let (a, b) = (before[i], after[i]);
+        if flies(i) && a.is_finite() && b.is_finite() {
+            swept.push(Swept {
+                x_lo: lo[i],
+                x_hi: a.x.max(b.x),
+                y_lo: a.y.min(b.y),
+                y_hi: a.y.max(b.y),
+                motion: Motion {
+                    pos: a,
+                    vel: if dt_s > 0.0 {
+                        (b - a) / dt_s
+                    } else {
+                        DVec2::ZERO
+                    },
+                },
+            });
         }
-        let (y_lo, y_hi) = (before[i].y.min(after[i].y), before[i].y.max(after[i].y));
-        for &j in &step_order[k + 1..] {
-            // Sorted by `lo`: every later member starts farther along x.
-            if lo[j] - hi[i] > with_slack(best) {
+    }
+    let mut best = below_m;
+    let mut limit = with_slack(best);
+    let mut found = None;
+    for (k, a) in swept.iter().enumerate() {
+        for b in &swept[k + 1..] {
+            // Sorted by `x_lo`: every later member starts farther along x.
+            if b.x_lo - a.x_hi > limit {
                 break;
             }
-            let y_gap =
-                (before[j].y.min(after[j].y) - y_hi).max(y_lo - before[j].y.max(after[j].y));
-            if y_gap > with_slack(best) || !usable(j) {
+            if (b.y_lo - a.y_hi).max(a.y_lo - b.y_hi) > limit {
                 continue;
             }
-            let d = closest_approach_m(motion(i), motion(j), dt_s);
+            let d = closest_approach_m(a.motion, b.motion, dt_s);
             if d.is_finite() && d < best {
                 best = d;
+                limit = with_slack(best);
                 found = Some(d);
             }
         }
