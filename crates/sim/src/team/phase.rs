@@ -388,7 +388,18 @@ mod tests {
             }
             x += 0.01;
         }
-        for v in [0.0, -0.0, TAU, -TAU, PI, -PI, 1e-300, -1e-300, f64::INFINITY, 1e300] {
+        for v in [
+            0.0,
+            -0.0,
+            TAU,
+            -TAU,
+            PI,
+            -PI,
+            1e-300,
+            -1e-300,
+            f64::INFINITY,
+            1e300,
+        ] {
             assert_eq!(rem_tau(v).to_bits(), v.rem_euclid(TAU).to_bits(), "{v}");
         }
         assert!(rem_tau(f64::NAN).is_nan());

@@ -448,11 +448,9 @@ mod tests {
             let mut best: Option<(f64, GuidanceCommand, Motion)> = None;
             for (hi, &heading) in headings.iter().enumerate() {
                 for (si, &speed) in speeds.iter().enumerate() {
-                    let cand = GuidanceCommand {
-                        heading_rad: wrap_angle(heading),
-                        speed_m_s: speed,
-                        ..cmd
-                    };
+                    let mut cand = cmd;
+                    cand.heading_rad = wrap_angle(heading);
+                    cand.speed_m_s = speed;
                     let motion = predicted(m.state, &cand, &m.limits, wind_vel, dt_s);
                     let (c_step, c_ahead) = (
                         clearance(motion, &motions, dt_s),
@@ -497,12 +495,7 @@ mod tests {
             })
             .collect();
         let cmds = (0..n)
-            .map(|_| GuidanceCommand {
-                heading_rad: rng.random_range(-3.2..3.2),
-                speed_m_s: rng.random_range(8.0..22.0),
-                feasible: true,
-                mode: Default::default(),
-            })
+            .map(|_| GuidanceCommand::new(rng.random_range(-3.2..3.2), rng.random_range(8.0..22.0)))
             .collect();
         (members, cmds)
     }
