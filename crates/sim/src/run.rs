@@ -258,6 +258,8 @@ pub(crate) fn run_loop(
                     Own {
                         look: u.now.look,
                         plan: u.plan,
+                        rel_pos,
+                        sign,
                         phase_rad: phase_rad(rel_pos, sign),
                         phase_rate_rad_s: phase_rate_rad_s(rel_pos, ground - ref_vel, sign),
                         pos: u.state.pos,
@@ -320,7 +322,7 @@ pub(crate) fn run_loop(
             before.push(u.state.pos);
             if let Some(team) = team.as_ref() {
                 let sign = u.cfg.direction.sign();
-                true_phases.push(phase_rad(u.state.pos - truth.pos, sign));
+                true_phases.push(team.phase_rad(i, u.state.pos - truth.pos, sign));
                 if !team.alive(i, t_s) {
                     if record {
                         let mut last = u.last.unwrap_or_else(|| frozen(u));

@@ -41,6 +41,10 @@ const LINK_STREAM: u128 = 1 << 100;
 /// A member's own measurement at a sample, about its reference.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Own {
+    /// Position relative to its reference (m) and direction of flight (`+1`
+    /// counter-clockwise) its phase was measured with.
+    pub rel_pos: DVec2,
+    pub sign: f64,
     /// Phase (rad, eq. T1).
     pub phase_rad: f64,
     /// Angular rate (rad/s).
@@ -70,6 +74,8 @@ pub(crate) struct TeamRun {
     /// buffers of the give-way rule and of the step separation, the positions after a
     /// step, the true gap errors.
     reports: Vec<Option<Report>>,
+    /// This sample's own measurements: relative position, sign, phase.
+    measured: Vec<Option<(DVec2, f64, f64)>>,
     members: Vec<Member>,
     scratch: Scratch,
     after: Vec<DVec2>,
@@ -106,6 +112,7 @@ impl TeamRun {
                 PlanBoard::new(n, l.latency_s + l.timeout_s + l.message_period_s + 1.0)
             }),
             reports: vec![None; n],
+            measured: vec![None; n],
             members: Vec::with_capacity(n),
             scratch: Scratch::default(),
             after: Vec::with_capacity(n),
@@ -130,10 +137,17 @@ impl TeamRun {
     /// The link's exchange at `t_s`: `own[i]` is member `i`'s measurement (`None` once it no
     /// longer flies).
     pub fn exchange(&mut self, t_s: f64, own: impl Iterator<Item = Option<Own>>) {
-        for (i, (slot, o)) in self.reports.iter_mut().zip(own).enumerate() {
+        for (i, ((slot, m), o)) in self
+            .reports
+            .iter_mut()
+            .zip(&mut self.measured)
+            .zip(own)
+            .enumerate()
+        {
             if let (Some(board), Some(o)) = (self.plans.as_mut(), o.as_ref()) {
                 board.record(i, t_s, o.plan);
             }
+            *m = o.as_ref().map(|o| (o.rel_pos, o.sign, o.phase_rad));
             *slot = o.map(|o| Report {
                 t_s,
                 phase_rad: o.phase_rad,
@@ -144,6 +158,17 @@ impl TeamRun {
             });
         }
         self.link.exchange(t_s, &self.reports);
+    }
+
+    /// Member `i`'s phase at `rel_pos` from its reference, flying in direction `sign` (rad,
+    /// eq. T1): the one it measured for this sample's exchange when these are the inputs it
+    /// was measured with (bit for bit), else computed.
+    pub fn phase_rad(&self, i: usize, rel_pos: DVec2, sign: f64) -> f64 {
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        match self.measured[i] {
+            Some((r, s, p)) if same(r.x, rel_pos.x) && same(r.y, rel_pos.y) && same(s, sign) => p,
+            _ => phase::phase_rad(rel_pos, sign),
+        }
     }
 
     /// The teammates' looks delivered at the last exchange: (receiver, look).
@@ -228,7 +253,7 @@ impl TeamRun {
     /// What member `i`'s coordination law asks at `t_s` ([`Shape`]), in situation `s`;
     /// `None` with [`Coordination::None`].
     pub fn shape(&self, i: usize, t_s: f64, s: &Situation) -> Option<Shape> {
-        let phase_rad = phase::phase_rad(s.rel_pos, s.sign);
+        let phase_rad = self.phase_rad(i, s.rel_pos, s.sign);
         match self.settings.coordination {
             Coordination::None => None,
             Coordination::Phase => Some(phase::phase_law(
