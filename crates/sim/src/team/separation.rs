@@ -160,9 +160,7 @@ pub(crate) fn give_way(
     min_separation_m: f64,
     scratch: &mut Scratch,
 ) -> usize {
-    let horizon_s = LOOK_AHEAD_S.max(dt_s);
     let keep_m = min_separation_m + BUFFER_M;
-    let mut gave_way = 0;
     let Scratch {
         motions,
         xs,
@@ -171,7 +169,6 @@ pub(crate) fn give_way(
         rank,
         ..
     } = scratch;
-    motions.clear();
     xs.clear();
     xs.extend(members.iter().map(|m| m.state.pos.x));
     sort_by_key(order, xs);
@@ -184,40 +181,64 @@ pub(crate) fn give_way(
     }
     // The fastest airspeed over the ground's wind of the members decided so far (m/s):
     // two motions close at most at the sum of their two.
-    let mut fastest_before = 0.0f64;
+    let fastest_before = std::cell::Cell::new(0.0f64);
     let airspeed = |m: Motion| (m.vel - wind_vel).length();
-    for (i, m) in members.iter().enumerate() {
-        // The smallest distance of `motion` (member `i`'s, flying) to the members before it
-        // still flying, over `[0, horizon]`; exact when below `keep_m`, else at least
-        // `keep_m` (infinite when none is in reach).
-        let clearance = |motion: Motion, before: &[Motion], horizon_s: f64| {
-            let reach =
-                with_slack(keep_m + LOOK_AHEAD_S.max(dt_s) * (airspeed(motion) + fastest_before));
-            let (x, y) = (motion.pos.x, motion.pos.y);
-            let mut c = f64::INFINITY;
-            let mut near = |o: &Placed| {
-                if o.i < i && (o.y - y).abs() <= reach {
-                    c = c.min(closest_approach_m(motion, before[o.i], horizon_s));
-                }
-            };
-            for o in placed[..rank[i]].iter().rev() {
-                if x - o.x > reach {
-                    break;
-                }
-                near(o);
+    let (placed, rank) = (&*placed, &*rank);
+    // Member `i`'s clearance from the members in reach of its x.
+    let clearance = |i: usize, motion: Motion, before: &[Motion], horizon_s: f64| {
+        let reach =
+            with_slack(keep_m + LOOK_AHEAD_S.max(dt_s) * (airspeed(motion) + fastest_before.get()));
+        let (x, y) = (motion.pos.x, motion.pos.y);
+        let mut c = f64::INFINITY;
+        let mut near = |o: &Placed| {
+            if o.i < i && (o.y - y).abs() <= reach {
+                c = c.min(closest_approach_m(motion, before[o.i], horizon_s));
             }
-            for o in &placed[rank[i] + 1..] {
-                if o.x - x > reach {
-                    break;
-                }
-                near(o);
-            }
-            c
         };
+        for o in placed[..rank[i]].iter().rev() {
+            if x - o.x > reach {
+                break;
+            }
+            near(o);
+        }
+        for o in &placed[rank[i] + 1..] {
+            if o.x - x > reach {
+                break;
+            }
+            near(o);
+        }
+        c
+    };
+    let decided = |motion: Motion| fastest_before.set(fastest_before.get().max(airspeed(motion)));
+    decide(
+        members, cmds, wind_vel, dt_s, keep_m, motions, clearance, decided,
+    )
+}
+
+/// The decisions of the give-way rule, in scenario order, with `clearance(i, motion,
+/// before, horizon_s)` the smallest distance of member `i`'s `motion` to the members
+/// before it still flying (`before[j]`: member `j`'s final motion) over `[0, horizon_s]`
+/// (exact when below `keep_m`, else any value at least `keep_m`), and `decided` told the
+/// final motion of each member still flying. Returns how many gave way.
+#[allow(clippy::too_many_arguments)]
+fn decide(
+    members: &[Member],
+    cmds: &mut [GuidanceCommand],
+    wind_vel: DVec2,
+    dt_s: f64,
+    keep_m: f64,
+    motions: &mut Vec<Motion>,
+    clearance: impl Fn(usize, Motion, &[Motion], f64) -> f64,
+    decided: impl Fn(Motion),
+) -> usize {
+    let horizon_s = LOOK_AHEAD_S.max(dt_s);
+    let mut gave_way = 0;
+    motions.clear();
+    for (i, m) in members.iter().enumerate() {
         let mine = predicted(m.state, &cmds[i], &m.limits, wind_vel, dt_s);
-        if !m.alive || clearance(mine, motions, horizon_s) >= keep_m {
+        if !m.alive || clearance(i, mine, motions, horizon_s) >= keep_m {
             if m.alive {
-                fastest_before = fastest_before.max(airspeed(mine));
+                decided(mine);
             }
             motions.push(mine);
             continue;
@@ -245,8 +266,8 @@ pub(crate) fn give_way(
                 // change); else kept over the next step: the most distance ahead; else the
                 // most distance over the next step.
                 let (c_step, c_ahead) = (
-                    clearance(motion, motions, dt_s),
-                    clearance(motion, motions, horizon_s),
+                    clearance(i, motion, motions, dt_s),
+                    clearance(i, motion, motions, horizon_s),
                 );
                 let score = if c_ahead >= keep_m {
                     (hi * speeds.len() + si) as f64
@@ -262,7 +283,7 @@ pub(crate) fn give_way(
         }
         if let Some((_, cand, motion)) = best {
             cmds[i] = cand;
-            fastest_before = fastest_before.max(airspeed(motion));
+            decided(motion);
             motions.push(motion);
             gave_way += 1;
         }
@@ -415,66 +436,26 @@ mod tests {
         dt_s: f64,
         min_separation_m: f64,
     ) -> usize {
-        let horizon_s = LOOK_AHEAD_S.max(dt_s);
+        let clearance = |_: usize, motion: Motion, before: &[Motion], horizon_s: f64| {
+            before
+                .iter()
+                .zip(members)
+                .filter(|(_, o)| o.alive)
+                .map(|(o, _)| closest_approach_m(motion, *o, horizon_s))
+                .fold(f64::INFINITY, f64::min)
+        };
         let keep_m = min_separation_m + BUFFER_M;
-        let mut gave_way = 0;
-        let mut motions: Vec<Motion> = Vec::new();
-        for (i, m) in members.iter().enumerate() {
-            let mine = predicted(m.state, &cmds[i], &m.limits, wind_vel, dt_s);
-            let clearance = |motion: Motion, before: &[Motion], horizon_s: f64| {
-                before
-                    .iter()
-                    .zip(members)
-                    .filter(|(_, o)| o.alive)
-                    .map(|(o, _)| closest_approach_m(motion, *o, horizon_s))
-                    .fold(f64::INFINITY, f64::min)
-            };
-            if !m.alive || clearance(mine, &motions, horizon_s) >= keep_m {
-                motions.push(mine);
-                continue;
-            }
-            let cmd = cmds[i];
-            let w = m
-                .limits
-                .turn_rate_limit_rad_s(m.limits.clamp_speed(cmd.speed_m_s))
-                * dt_s;
-            let h = m.state.heading_rad;
-            let headings = [cmd.heading_rad, h, h + 0.5 * w, h - 0.5 * w, h + w, h - w];
-            let speeds = [
-                cmd.speed_m_s,
-                m.limits.speed_min_m_s,
-                m.limits.speed_max_m_s,
-            ];
-            let mut best: Option<(f64, GuidanceCommand, Motion)> = None;
-            for (hi, &heading) in headings.iter().enumerate() {
-                for (si, &speed) in speeds.iter().enumerate() {
-                    let mut cand = cmd;
-                    cand.heading_rad = wrap_angle(heading);
-                    cand.speed_m_s = speed;
-                    let motion = predicted(m.state, &cand, &m.limits, wind_vel, dt_s);
-                    let (c_step, c_ahead) = (
-                        clearance(motion, &motions, dt_s),
-                        clearance(motion, &motions, horizon_s),
-                    );
-                    let score = if c_ahead >= keep_m {
-                        (hi * speeds.len() + si) as f64
-                    } else if c_step >= keep_m {
-                        1e9 - c_ahead.min(1e8)
-                    } else {
-                        3e9 - c_step.min(1e8)
-                    };
-                    if best.is_none_or(|(s, _, _)| score < s) {
-                        best = Some((score, cand, motion));
-                    }
-                }
-            }
-            if let Some((_, cand, motion)) = best {
-                cmds[i] = cand;
-                motions.push(motion);
-                gave_way += 1;
-            }
-        }
-        gave_way
+        let mut motions = Vec::new();
+        decide(
+            members,
+            cmds,
+            wind_vel,
+            dt_s,
+            keep_m,
+            &mut motions,
+            clearance,
+            |_| {},
+        )
     }
 
     /// `n` members with their commands, from `seed`: within a `box_m` square, so that
