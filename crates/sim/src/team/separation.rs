@@ -482,7 +482,18 @@ mod tests {
     }
 
     proptest::proptest! {
-        #![proptest_config(proptest::test_runner::Config::with_cases(64))]
+        // A fixed seed: CI tests the same inputs on every run; PROPTEST_RNG_SEED explores others.
+        #![proptest_config(proptest::test_runner::Config {
+            cases: 64,
+            rng_seed: match proptest::test_runner::Config::default().rng_seed {
+                proptest::test_runner::RngSeed::Random => {
+                    proptest::test_runner::RngSeed::Fixed(0x0017_0064)
+                }
+                fixed => fixed,
+            },
+            failure_persistence: None,
+            ..proptest::test_runner::Config::default()
+        })]
 
         /// The swept give-way rule decides as the comparison with every member before does,
         /// bit for bit, also with its order kept from an earlier sample.
