@@ -1,4 +1,4 @@
-//! Criterion bench: one guidance-law evaluation of LVFG, TVFG and T+LVFG.
+//! Criterion bench: one guidance-law evaluation of LVFG, TVFG, T+LVFG, NPFG and L1.
 //!
 //! `command/<law>` is one full [`GuidanceLaw::command`] (field, wind triangle, speed) on a
 //! fixed input outside the circle; `command_spread/<law>` averages it over 1024 inputs

@@ -28,7 +28,7 @@
 
 use glam::DVec2;
 use standoff_guidance::{
-    GuidanceInput, GuidanceLaw, GuidanceMode, Lvfg, OrbitDirection, TangentLyapunov,
+    GuidanceInput, GuidanceLaw, GuidanceMode, L1, Lvfg, Npfg, OrbitDirection, TangentLyapunov,
     TangentLyapunovPlus, Tvfg, UavLimits, UavState,
 };
 
@@ -128,15 +128,18 @@ pub const RADIUS_M: f64 = 40.0;
 pub const SPEED_M_S: f64 = 14.0;
 /// Sample period of every bench (s).
 pub const DT_S: f64 = 1.0;
-/// The laws benched, by scenario-file key.
-pub const LAWS: [&str; 3] = ["lvfg", "tvfg", "tlvfg"];
+/// The laws benched, by scenario-file key: the paper's three and the autopilot baselines
+/// (`tlvfg-plus` has its own `plus/` cases).
+pub const LAWS: [&str; 5] = ["lvfg", "tvfg", "tlvfg", "npfg", "l1"];
 
-/// The law for a scenario-file key of [`LAWS`] (counter-clockwise, [`RADIUS_M`]); an
-/// unknown key gives T+LVFG.
+/// The law for a scenario-file key of [`LAWS`] (counter-clockwise, [`RADIUS_M`]; NPFG's
+/// airspeed reference [`SPEED_M_S`]); an unknown key gives T+LVFG.
 pub fn law(key: &str) -> Box<dyn GuidanceLaw> {
     match key {
         "lvfg" => Box::new(Lvfg::new(RADIUS_M, OrbitDirection::Ccw)),
         "tvfg" => Box::new(Tvfg::new(RADIUS_M, OrbitDirection::Ccw)),
+        "npfg" => Box::new(Npfg::new(RADIUS_M, OrbitDirection::Ccw, SPEED_M_S)),
+        "l1" => Box::new(L1::new(RADIUS_M, OrbitDirection::Ccw)),
         _ => Box::new(TangentLyapunov::new(RADIUS_M, OrbitDirection::Ccw)),
     }
 }
