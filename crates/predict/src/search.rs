@@ -491,12 +491,7 @@ fn score_path(
         }
         score += discount * found;
     }
-    let detected: f64 = weights
-        .iter()
-        .zip(survival.iter())
-        .filter(|(w, _)| **w > 0.0)
-        .map(|(w, s)| w * (1.0 - s))
-        .sum();
+    let detected = detected_weight(weights, survival);
     (
         (score / total).clamp(0.0, 1.0),
         (detected / total).clamp(0.0, 1.0),
@@ -603,11 +598,17 @@ fn score_joint(
         }
         score += discount * found;
     }
-    let detected: f64 = weights
+    let detected = detected_weight(weights, survival);
+    (score / total, (detected / total).clamp(0.0, 1.0))
+}
+
+/// The weight of the particles a path would detect at least once: the sum over particles
+/// of positive weight `w` of `w (1 - s)`, `s` the particle's survival of the path's looks.
+fn detected_weight(weights: &[f64], survival: &[f64]) -> f64 {
+    weights
         .iter()
         .zip(survival.iter())
         .filter(|(w, _)| **w > 0.0)
         .map(|(w, s)| w * (1.0 - s))
-        .sum();
-    (score / total, (detected / total).clamp(0.0, 1.0))
+        .sum()
 }
